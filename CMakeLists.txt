@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(paraload VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(PARALOAD_WERROR "Treat warnings as errors" ON)
+option(PARALOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PARALOAD_BENCH "Build the Google Benchmark targets" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(PARALOAD_WERROR)
+  add_compile_options(-Werror)
+endif()
+# Reproducible floating point: no fused multiply-add contraction, so the 1973
+# equations give the same bits on every x86-64 machine.
+add_compile_options(-ffp-contract=off)
+if(PARALOAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+# The library: physics, run control and file formats. No part of the physics
+# does I/O; io/ holds the readers and writers.
+file(GLOB_RECURSE PARALOAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/paraload/*.cpp)
+add_library(paraload_core STATIC ${PARALOAD_SOURCES})
+target_include_directories(paraload_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers)
+
+add_executable(paraload app/main.cpp)
+target_link_libraries(paraload PRIVATE paraload_core CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)
+
+if(PARALOAD_BENCH)
+  add_subdirectory(bench)
+endif()

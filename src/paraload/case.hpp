@@ -1,0 +1,163 @@
+// The in-memory case: every input of one ZK886 run, in SI units and radians.
+//
+// A case is what the readers (1973 card decks, later TOML case files) produce
+// and what the model is built from. It holds inputs only: nothing here is
+// derived, and nothing here knows which set of equations will run it.
+// The manual's FORTRAN names are given beside each field; docs/names.md has
+// the full map.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace paraload {
+
+// y(x) at strictly increasing breakpoints x (at least one point; a single
+// point is a constant).
+struct Table1D {
+    std::vector<double> x;
+    std::vector<double> y;
+};
+
+// A coefficient against Mach number (rows) and |angle of attack| (columns,
+// radians), stored row-major: value(i, j) = values[i * alpha.size() + j].
+struct Table2D {
+    std::vector<double> mach;
+    std::vector<double> alpha;
+    std::vector<double> values;
+};
+
+// Aerodynamic coefficient tables of one body (CCA, CCN, CCM, CCMQ for the
+// forebody; CCAP, CCNP, CCMP, CCMQP for the decelerator), sharing one Mach
+// (AAM / AAMP) and one angle-of-attack (AALP / AALPP) grid.
+struct AeroTables {
+    Table2D axial;           // CA
+    Table2D normal;          // CN
+    Table2D moment;          // Cm
+    Table2D damping_moment;  // Cmq  [1/rad]
+};
+
+struct Forebody {
+    double mass = 0;              // M   [kg]
+    double pitch_inertia = 0;     // IY  [kg m^2] about the intersection of the body axes
+    double reference_area = 0;    // S   [m^2]
+    double reference_length = 0;  // D   [m]
+    // c.g. offset from the intersection of the body axes (the deck's card
+    // order is XBAR then ZBAR; the manual's input list swaps their descriptions).
+    double cg_axial = 0;    // XBAR [m], positive toward the nose
+    double cg_lateral = 0;  // ZBAR [m], positive up
+    AeroTables aero;
+};
+
+// Inflation schedule against time (TTI): reference area SSPI, added mass MMA,
+// pitch inertia IIYP. Reefing stages are steps in this table.
+struct InflationSchedule {
+    std::vector<double> time;           // TTI  [s]
+    std::vector<double> area;           // SSPI [m^2]
+    std::vector<double> added_mass;     // MMA  [kg]
+    std::vector<double> pitch_inertia;  // IIYP [kg m^2]
+};
+
+struct Decelerator {
+    double mass = 0;              // MP  [kg] without added mass
+    double reference_length = 0;  // DP  [m]
+    // IYP [kg m^2]: read by the deck but overwritten from IIYP at every call.
+    double pitch_inertia_input = 0;
+    // APBAR [m]: read by the deck but recomputed from the suspension geometry.
+    double confluence_offset_input = 0;
+    double inflation_duration = 0;  // DTI [s]: printed only (its uses are commented out)
+    double inflation_start = 0;     // TI  [s]: printed only
+    InflationSchedule inflation;
+    AeroTables aero;
+};
+
+// Two-leg bridle on the forebody (section III-2, Figure 6). Attach point 1 is
+// the "negative" one: the confluence point lies to the left of the line from
+// attach point 1 to attach point 2, the body-axes origin to its right.
+struct Bridle {
+    double leg1_length = 0;      // LH1   [m]
+    double leg2_length = 0;      // LH2   [m]
+    double attach1_axial = 0;    // A1BAR [m]
+    double attach2_axial = 0;    // A2BAR [m]
+    double attach1_lateral = 0;  // B1BAR [m]
+    double attach2_lateral = 0;  // B2BAR [m]
+    double leg1_stiffness = 0;   // KH1   [N/m]
+    double leg2_stiffness = 0;   // KH2   [N/m]
+};
+
+// Two equivalent suspension lines of the decelerator (section III-3, Figure 9).
+struct SuspensionLines {
+    double line1_length = 0;  // LS1 [m]
+    double line2_length = 0;  // LS2 [m]
+    double skirt_span = 0;    // DLP [m]
+};
+
+struct Riser {
+    double length = 0;   // LTR [m] unstretched, bridle legs taut
+    double damping = 0;  // C   [N s/m]
+    // Spring constant KS of the suspension lines against tension: TTENS -> KKS.
+    Table1D spring_constant;  // x: TTENS [N], y: KKS [N/m]
+};
+
+struct ReactionControl {
+    double max_torque = 0;        // TOR   [N m]
+    double rate_on = 0;           // THEDU [rad/s]
+    double rate_off = 0;          // THEDL [rad/s]
+    double valve_close_time = 0;  // DTVC  [s]
+};
+
+struct InitialConditions {
+    double range = 0;              // X     [m]
+    double altitude = 0;           // Z     [m]
+    double pitch = 0;              // THE   [rad]
+    double pitch_rate = 0;         // THED  [rad/s]
+    double speed = 0;              // V     [m/s]
+    double flight_path = 0;        // GAM   [rad]
+    double decel_pitch = 0;        // THEP  [rad]
+    double decel_flight_path = 0;  // GAMP  [rad]
+    double decel_speed = 0;        // VP    [m/s]
+    double decel_pitch_rate = 0;   // THEPD [rad/s]
+};
+
+struct RunControl {
+    double start_time = 0;        // T    [s]
+    double step1 = 0;             // DT1  [s]
+    double step2 = 0;             // DT2  [s]
+    int print_every1 = 1;         // DTP1 steps between printed blocks while DT = DT1
+    int print_every2 = 1;         // DTP2 steps between printed blocks while DT = DT2
+    double step_switch_time = 0;  // TDTC [s]
+    double end_time = 0;          // TTT  [s]
+    double end_altitude = 0;      // HHH  [m]
+};
+
+// Text cards: echoed in the listing, used as plot titles.
+struct Titles {
+    std::string atmosphere;  // ATMOS
+    std::string time_title;  // TIMEI
+    std::string area_title;  // AREAI
+    std::string header;      // HEADER (plot title)
+    std::string condition;   // CONT
+};
+
+// Where a case came from, for messages.
+struct CaseOrigin {
+    std::string file;
+    int run_number = 1;  // 1, 2, ... within the file
+    int first_card = 0;  // card number (from 1) of the run's initial-conditions card
+};
+
+struct Case {
+    Titles titles;
+    Forebody forebody;
+    Decelerator decelerator;
+    Bridle bridle;
+    SuspensionLines suspension;
+    Riser riser;
+    Table1D gust;  // TTG [s] -> VVG [m/s], horizontal gust
+    ReactionControl reaction_control;
+    InitialConditions initial;
+    RunControl run;
+    CaseOrigin origin;
+};
+
+}  // namespace paraload

@@ -1,0 +1,161 @@
+#include "paraload/dynamics/equations_of_motion.hpp"
+
+#include <cmath>
+
+#include "paraload/atmosphere/gravity.hpp"
+#include "paraload/math/constants.hpp"
+#include "paraload/wind/gust.hpp"
+
+namespace paraload {
+namespace {
+
+AtmosphereSample air_at(const Model& m, double z) {
+    return m.options.single_precision_atmosphere ? densm_single_precision(z)
+                                                 : standard_atmosphere_1962(z);
+}
+
+// Eq. 91 solved for the forebody. Its matrix always has D11 = D22 = m and
+// D12 = 0, so Crout's reduction comes down to eliminating X'' and Z'' from
+// the theta equation (the Schur complement); hand-written because that is
+// the whole solve, and the pivot is the quantity to check.
+bool solve_forebody(double mass, double d13, double d23, double inertia, const double e[3],
+                    BodyAcceleration& a) {
+    const double pivot = inertia - (d13 * d13 + d23 * d23) / mass;
+    // CROUT's EPS = 1e-12, relative to the inertia here.
+    if (!(std::fabs(pivot) > 1e-12 * std::fabs(inertia))) return false;
+    a.pitch = (e[2] - d13 * e[0] / mass - d23 * e[1] / mass) / pivot;
+    a.x = (e[0] - d13 * a.pitch) / mass;
+    a.z = (e[1] - d23 * a.pitch) / mass;
+    return true;
+}
+
+struct CallSetup {
+    double torque;
+    TetherMemory* memory;  // lagged: SUBR's memory; converged: a scratch copy
+    IterationPolicy policy;
+    BodyState* movable;  // the decelerator the listing's SUSPEN may move
+};
+
+void evaluate_with(const Model& m, double t, const State& s, const CallSetup& call,
+                   Evaluation& out) {
+    const ModelOptions& o = m.options;
+    const Case& c = m.input;
+    const bool listing_angles = o.legacy_constants;
+    out.out_of_range = 0;
+
+    // 1) gravity at Z; the decelerator's weight at ZP or the listing's GR
+    out.gravity = o.uniform_gravity ? kSeaLevelGravity : gravity_at(s.forebody.z);
+    out.decel_gravity = (o.uniform_gravity || !o.decelerator_weight_local_gravity)
+                            ? kSeaLevelGravity
+                            : gravity_at(s.decelerator.z);
+    // 2) reaction control
+    out.torque = call.torque;
+    // 3) gust, density and speed of sound
+    const Lookup1D gust = gust_at(c.gust, t);
+    out.gust = gust.value;
+    if (gust.out_of_range) out.out_of_range |= kGustTime;
+    out.decel_air = air_at(m, s.decelerator.z);
+    out.air = air_at(m, s.forebody.z);
+    // 4-5) speeds, Mach numbers, dynamic pressures, angles
+    out.forebody = flight_condition(s.forebody, out.gust, out.air.density, out.air.speed_of_sound,
+                                    m.k, listing_angles);
+    const double decel_density =
+        o.decelerator_density_local ? out.decel_air.density : out.air.density;
+    out.decelerator = flight_condition(s.decelerator, out.gust, decel_density,
+                                       out.decel_air.speed_of_sound, m.k, listing_angles);
+    Attitudes& att = out.attitudes;
+    att = {std::sin(s.forebody.pitch), std::cos(s.forebody.pitch), std::sin(s.decelerator.pitch),
+           std::cos(s.decelerator.pitch)};
+
+    // 7) riser, bridle and suspension geometry under tension. AERO runs
+    // before it in the listing and so sees the previous call's APBAR.
+    // (With the listing's SUSPEN, `s` aliases the state being moved.)
+    const double apbar_before = call.memory->ends.APBAR;
+    out.tether = solve_tether(m.tether, s, att, *call.memory, call.policy, call.movable);
+    const TetherSolution& w = out.tether;
+    if (w.tension_out_of_table) out.out_of_range |= kTensionTable;
+
+    // 6) aerodynamics (AERO)
+    const double apbar = o.lagged_bridle_iteration ? apbar_before : w.ends.APBAR;
+    out.forebody_coefficients =
+        aerodynamic_coefficients(c.forebody.aero, out.forebody.mach, out.forebody.alpha, 0.);
+    out.decel_coefficients =
+        aerodynamic_coefficients(c.decelerator.aero, out.decelerator.mach, out.decelerator.alpha,
+                                 apbar / c.decelerator.reference_length);
+    if (out.forebody_coefficients.mach_out_of_range) out.out_of_range |= kForebodyMach;
+    if (out.forebody_coefficients.alpha_out_of_range) out.out_of_range |= kForebodyAlpha;
+    if (out.decel_coefficients.mach_out_of_range) out.out_of_range |= kDeceleratorMach;
+    if (out.decel_coefficients.alpha_out_of_range) out.out_of_range |= kDeceleratorAlpha;
+    out.inflation = inflation_at(c.decelerator.inflation, t);
+    if (out.inflation.out_of_range) out.out_of_range |= kInflationTime;
+    out.decel_mass = c.decelerator.mass + out.inflation.added_mass;
+
+    const double fb_rate_speed =
+        o.damping_uses_airspeed ? out.forebody.airspeed : out.forebody.speed;
+    const double dp_rate_speed =
+        o.damping_uses_airspeed ? out.decelerator.airspeed : out.decelerator.speed;
+    const Forebody& fb = c.forebody;
+    out.forebody_forces =
+        aerodynamic_forces(out.forebody_coefficients, out.forebody.dynamic_pressure,
+                           fb.reference_area, fb.reference_area, fb.reference_length, att.sin_pitch,
+                           att.cos_pitch, s.forebody.pitch_rate, fb_rate_speed);
+    out.forebody_forces.pitch = out.forebody_forces.pitch + out.torque;
+    const double spi = out.inflation.area;
+    out.decel_forces = aerodynamic_forces(
+        out.decel_coefficients, out.decelerator.dynamic_pressure, spi,
+        o.decelerator_normal_force_in_x ? spi : 0.0, c.decelerator.reference_length,
+        att.sin_decel_pitch, att.cos_decel_pitch, s.decelerator.pitch_rate, dp_rate_speed);
+
+    // 8) MATRIX: the forebody, eq. 91
+    const RiserLever lever = riser_lever(att, w.ends);
+    const RiserKinematics& r = w.riser;
+    const double pull = w.tension + w.damping_force;
+    const double mass = fb.mass;
+    const double d13 = -mass * (fb.cg_lateral * att.cos_pitch + fb.cg_axial * att.sin_pitch);
+    const double d23 = -mass * (fb.cg_lateral * att.sin_pitch - fb.cg_axial * att.cos_pitch);
+    const double rate2 = s.forebody.pitch_rate * s.forebody.pitch_rate;
+    const double e[3] = {
+        d23 * rate2 + pull * r.A / r.LT + out.forebody_forces.x,
+        -d13 * rate2 + pull * r.B / r.LT - mass * out.gravity + out.forebody_forces.z,
+        -out.gravity * d23 - pull * (r.A * lever.DADTHE + r.B * lever.DBDTHE) / r.LT +
+            out.forebody_forces.pitch};
+    out.singular = !solve_forebody(mass, d13, d23, fb.pitch_inertia, e, out.acceleration.forebody);
+
+    // 9) the decelerator, eq. 93; its added mass is in the inertia, not the weight
+    const double mp = out.decel_mass;
+    BodyAcceleration& d = out.acceleration.decelerator;
+    d.x = -(pull * r.A / r.LT - out.decel_forces.x) / mp;
+    d.z = -(pull * r.B / r.LT - out.decel_forces.z) / mp -
+          out.decel_gravity * ((mp - out.inflation.added_mass) / mp);
+    d.pitch = -(pull * (r.A * lever.DADTHP + r.B * lever.DBDTHP) / r.LT - out.decel_forces.pitch) /
+              out.inflation.pitch_inertia;
+}
+
+}  // namespace
+
+CallMemory initial_call_memory(const Model& m) {
+    return {m.reference, {}};
+}
+
+void evaluate_listing_call(const Model& m, double t, State& state, CallMemory& memory,
+                           Evaluation& out) {
+    const ReactionControl& rc = m.input.reaction_control;
+    memory.reaction_control =
+        update_reaction_control(memory.reaction_control, state.forebody.pitch_rate, t, rc, true);
+    // The listing sets TORQ=0.0 right after its logic.
+    if (!m.options.reaction_control) memory.reaction_control = {};
+    const CallSetup call{memory.reaction_control.torque, &memory.tether,
+                         IterationPolicy::listing_1973(), &state.decelerator};
+    evaluate_with(m, t, state, call, out);
+}
+
+void evaluate(const Model& m, double t, const State& state, const ReactionControlState& rcs,
+              Evaluation& out) {
+    TetherMemory scratch = m.reference;
+    const double torque =
+        m.options.reaction_control ? reaction_torque_at(rcs, t, m.input.reaction_control) : 0.;
+    const CallSetup call{torque, &scratch, IterationPolicy::converged(), nullptr};
+    evaluate_with(m, t, state, call, out);
+}
+
+}  // namespace paraload

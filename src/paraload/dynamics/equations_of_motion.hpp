@@ -1,0 +1,74 @@
+// The right-hand side: the accelerations of both bodies at a state and time
+// (SUBR, AERO, MATRIX), with everything the listing prints along the way.
+//
+// Forebody, eqs. 79, 80, 83 coupled through the c.g. offset (eq. 91, solved
+// at every evaluation); decelerator, eqs. 81, 82, 84 (eq. 93). The tether
+// enters through lambda = -(K (LT - LT0) + C LT'), eq. 73.
+#pragma once
+
+#include "paraload/aero/aerodynamic_coefficients.hpp"
+#include "paraload/aero/generalized_forces.hpp"
+#include "paraload/atmosphere/standard_atmosphere_1962.hpp"
+#include "paraload/control/reaction_control.hpp"
+#include "paraload/dynamics/flight_condition.hpp"
+#include "paraload/dynamics/model.hpp"
+#include "paraload/dynamics/state.hpp"
+#include "paraload/inflation/inflation_schedule.hpp"
+#include "paraload/tether/tether_solver.hpp"
+
+namespace paraload {
+
+// Which tables were read outside their range (the end value was held).
+enum OutOfRange : unsigned {
+    kForebodyMach = 1u << 0,
+    kForebodyAlpha = 1u << 1,
+    kDeceleratorMach = 1u << 2,
+    kDeceleratorAlpha = 1u << 3,
+    kInflationTime = 1u << 4,
+    kGustTime = 1u << 5,
+    kTensionTable = 1u << 6,
+};
+
+struct Evaluation {
+    Acceleration acceleration;
+    double gravity = 0;            // G at the forebody
+    double decel_gravity = 0;      // weight per unit real mass of the decelerator
+    AtmosphereSample air{};        // at Z
+    AtmosphereSample decel_air{};  // at ZP
+    double gust = 0;               // VG
+    FlightCondition forebody{};
+    FlightCondition decelerator{};
+    Coefficients forebody_coefficients{};
+    Coefficients decel_coefficients{};
+    BodyForces forebody_forces{};  // QX, QZ, QTHE (torque included)
+    BodyForces decel_forces{};     // QXP, QZP, QTHEP
+    double torque = 0;             // TORQ
+    InflationState inflation{};
+    double decel_mass = 0;  // MP with added mass
+    TetherSolution tether{};
+    Attitudes attitudes{};
+    bool singular = false;  // the forebody's mass matrix had no usable pivot
+    unsigned out_of_range = 0;
+};
+
+// What SUBR keeps between calls under the 1973 call sequence.
+struct CallMemory {
+    TetherMemory tether;
+    ReactionControlState reaction_control;
+};
+
+CallMemory initial_call_memory(const Model& m);
+
+// One call of SUBR as the 1973 program makes it: reads and updates
+// `memory` (the lagged bridle iteration, the reaction-control state); with
+// elastic suspension lines it also moves the decelerator in `state`. Used
+// when ModelOptions::lagged_bridle_iteration is on.
+void evaluate_listing_call(const Model& m, double t, State& state, CallMemory& memory,
+                           Evaluation& out);
+
+// The pure right-hand side: a function of (t, state) and the reaction
+// control's phase (which changes only between steps).
+void evaluate(const Model& m, double t, const State& state,
+              const ReactionControlState& reaction_control, Evaluation& out);
+
+}  // namespace paraload

@@ -1,0 +1,120 @@
+#include "paraload/dynamics/model.hpp"
+
+#include "paraload/tether/spring_law.hpp"
+
+#include <limits>
+#include <numbers>
+
+namespace paraload {
+namespace {
+
+// The listing converts its degree inputs with /57.2958; the case holds
+// radians from the exact factor, so re-express them the listing's way.
+void use_listing_degrees(Case& c) {
+    const double f = (180.0 / std::numbers::pi) / 57.2958;
+    InitialConditions& i = c.initial;
+    for (double* a :
+         {&i.pitch, &i.pitch_rate, &i.flight_path, &i.decel_pitch, &i.decel_flight_path,
+          &i.decel_pitch_rate, &c.reaction_control.rate_on, &c.reaction_control.rate_off})
+        *a *= f;
+    for (AeroTables* t : {&c.forebody.aero, &c.decelerator.aero})
+        for (Table2D* tab : {&t->axial, &t->normal, &t->moment, &t->damping_moment})
+            for (double& a : tab->alpha) a *= f;
+}
+
+}  // namespace
+
+Model build_model(const Case& c, const ModelOptions& options) {
+    Model m;
+    m.input = c;
+    m.options = options;
+    m.k = options.legacy_constants ? AngleConstants::listing_1973() : AngleConstants::exact();
+    if (options.legacy_constants) use_listing_degrees(m.input);
+
+    const Bridle& b = m.input.bridle;
+    m.bridle = bridle_geometry(b.leg1_length, b.leg2_length, b, m.k);
+    const SuspensionLines& s = m.input.suspension;
+    m.suspension = suspension_geometry(s.line1_length, s.line2_length, s.skirt_span, m.k);
+    m.bridle_stiffness =
+        bridle_stiffness(m.bridle.SIG1, m.bridle.SIG2, b.leg1_stiffness, b.leg2_stiffness);
+    const double ks1 = m.input.riser.spring_constant.y.front();
+    m.kspkb =
+        system_stiffness(ks1, options.rigid_bridle_legs ? std::numeric_limits<double>::infinity()
+                                                        : m.bridle_stiffness.longitudinal);
+    m.kspkh1 = system_stiffness(ks1, b.leg1_stiffness);
+    m.kspkh2 = system_stiffness(ks1, b.leg2_stiffness);
+
+    TetherParams& t = m.tether;
+    t.bridle = b;
+    t.suspension = s;
+    t.riser_length = m.input.riser.length;
+    t.damping = m.input.riser.damping;
+    t.line_stiffness = m.input.riser.spring_constant;
+    t.unstretched_stiffness = m.bridle_stiffness;
+    t.stiffness_follows_stretch = options.bridle_stiffness_follows_stretch;
+    t.rigid_legs = options.rigid_bridle_legs;
+    t.elastic_suspension = options.elastic_suspension_lines;
+    t.listing_angles = options.legacy_constants;
+    t.k = m.k;
+    m.reference = initial_tether_memory(t, m.bridle, m.suspension, m.kspkb);
+    return m;
+}
+
+InitialGeometryReport initial_geometry_report(const Model& m) {
+    const double deg = m.k.degrees_per_radian;
+    const Case& c = m.input;
+    const Bridle& b = c.bridle;
+    const BridleGeometry& g = m.bridle;
+    const SuspensionGeometry& s = m.suspension;
+    InitialGeometryReport r{};
+    r.LH1 = b.leg1_length;
+    r.LH2 = b.leg2_length;
+    r.A1BAR = b.attach1_axial;
+    r.A2BAR = b.attach2_axial;
+    r.B1BAR = b.attach1_lateral;
+    r.B2BAR = b.attach2_lateral;
+    r.L1 = g.L1;
+    r.L2 = g.L2;
+    r.DL = g.DL;
+    r.L0 = g.L0;
+    r.BET1 = g.BET1 * deg;
+    r.BET2 = g.BET2 * deg;
+    r.EPS1 = g.EPS1 * deg;
+    r.EPS2 = g.EPS2 * deg;
+    r.ETA1 = g.ETA1 * deg;
+    r.ETA2 = g.ETA2 * deg;
+    r.SIG1 = g.SIG1 * deg;
+    r.SIG2 = g.SIG2 * deg;
+    r.LAM1 = g.LAM1 * deg;
+    r.LAM2 = g.LAM2 * deg;
+    r.LAM0 = g.LAM0 * deg;
+    r.NU = g.NU * deg;
+    r.A0BAR = g.A0BAR;
+    r.B0BAR = g.B0BAR;
+    r.KSPKB = m.kspkb;
+    r.KSPKH1 = m.kspkh1;
+    r.KSPKH2 = m.kspkh2;
+    r.T_INF = c.decelerator.inflation_start;
+    r.DT_INF = c.decelerator.inflation_duration;
+    // BRIDLE prints THEDU, THEDL before the main program converts them.
+    r.THEDU = c.reaction_control.rate_on * deg;
+    r.THEDL = c.reaction_control.rate_off * deg;
+    r.TORQUE = c.reaction_control.max_torque;
+    r.DT_VALVE = c.reaction_control.valve_close_time;
+    r.LS1 = c.suspension.line1_length;
+    r.LS2 = c.suspension.line2_length;
+    r.DLP = c.suspension.skirt_span;
+    r.LOP = s.LOP;
+    r.LAMOP = s.LAMOP * deg;
+    r.NUP = s.NUP * deg;
+    r.APBAR = s.APBAR;
+    r.BPBAR = s.BPBAR;
+    r.EPS1P = s.EPSP1 * deg;
+    r.EPS2P = s.EPSP2 * deg;
+    r.DT = c.run.step1;
+    r.KH1 = b.leg1_stiffness;
+    r.KH2 = b.leg2_stiffness;
+    return r;
+}
+
+}  // namespace paraload

@@ -1,0 +1,33 @@
+// The model: a case, the equations it runs with, and what follows from them
+// once (the unstretched bridle and suspension geometry, KBT, KBL, KSPKB).
+// Constant through a run; the right-hand side reads it and nothing else.
+#pragma once
+
+#include "paraload/case.hpp"
+#include "paraload/model_options.hpp"
+#include "paraload/run/print_record.hpp"
+#include "paraload/tether/bridle_geometry.hpp"
+#include "paraload/tether/suspension_lines.hpp"
+#include "paraload/tether/tether_solver.hpp"
+
+namespace paraload {
+
+struct Model {
+    Case input;  // SI; under legacy constants its angles are re-expressed as deg/57.2958
+    ModelOptions options;
+    AngleConstants k;
+    TetherParams tether;
+    BridleGeometry bridle;               // unstretched (BRIDLE's first call)
+    SuspensionGeometry suspension;       // unstretched (SUSPEN's first call)
+    BridleStiffness bridle_stiffness{};  // KBT, KBL of the unstretched bridle
+    double kspkb = 0;                    // K printed in the initial geometry
+    double kspkh1 = 0, kspkh2 = 0;       // with KKS(1)
+    TetherMemory reference;              // SUBR's variables before the first call
+};
+
+Model build_model(const Case& c, const ModelOptions& options);
+
+// BRIDLE's initial printout.
+InitialGeometryReport initial_geometry_report(const Model& m);
+
+}  // namespace paraload

@@ -1,0 +1,41 @@
+// What one run produces: the initial-geometry block, the printed blocks, and
+// every warning or fault with the time it happened.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "paraload/run/print_record.hpp"
+
+namespace paraload {
+
+struct Diagnostic {
+    enum class Severity { warning, fatal };
+    Severity severity = Severity::warning;
+    double time = 0;        // simulated time [s]
+    int blocks_before = 0;  // printed blocks that precede it (for the listing)
+    std::string code;       // short stable id, e.g. "bridle-not-converged"
+    std::string message;    // one line, names the quantities involved
+};
+
+enum class EndReason {
+    end_time,      // T > TTT
+    end_altitude,  // Z < HHH
+    numerical_failure,
+};
+
+struct RunResult {
+    int run_number = 1;
+    InitialGeometryReport geometry{};
+    std::vector<PrintRecord> blocks;
+    // Index in `blocks` of the final block printed after "RUN ENDED BY
+    // CONSTRAINT" (the listing prints one more block after the message);
+    // -1 when the run stopped on a numerical failure.
+    int final_block = -1;
+    EndReason end_reason = EndReason::end_time;
+    std::vector<Diagnostic> diagnostics;
+    long steps = 0;
+    long rhs_evaluations = 0;
+};
+
+}  // namespace paraload

@@ -1,0 +1,49 @@
+#include "paraload/tether/riser_kinematics.hpp"
+
+#include <cmath>
+
+namespace paraload {
+
+RiserKinematics riser_kinematics(const State& s, const Attitudes& a, const RiserEnds& e,
+                                 const AngleConstants& k, bool listing_angles) {
+    const BodyState& f = s.forebody;
+    const BodyState& d = s.decelerator;
+    const double sth = a.sin_pitch, cth = a.cos_pitch;
+    const double sthp = a.sin_decel_pitch, cthp = a.cos_decel_pitch;
+    RiserKinematics r;
+    r.A = d.x + e.APBAR * cthp - e.BPBAR * sthp - f.x - e.ABAR * cth + e.BBAR * sth;
+    r.B = d.z + e.APBAR * sthp + e.BPBAR * cthp - f.z - e.ABAR * sth - e.BBAR * cth;
+    r.AD = d.x_rate - e.APBAR * d.pitch_rate * sthp - e.BPBAR * d.pitch_rate * cthp - f.x_rate +
+           e.ABAR * f.pitch_rate * sth + e.BBAR * f.pitch_rate * cth;
+    r.BD = d.z_rate + e.APBAR * d.pitch_rate * cthp - e.BPBAR * d.pitch_rate * sthp - f.z_rate -
+           e.ABAR * f.pitch_rate * cth + e.BBAR * f.pitch_rate * sth;
+    r.LT = std::sqrt(r.A * r.A + r.B * r.B);
+    r.LTD = (r.A * r.AD + r.B * r.BD) / r.LT;
+    if (listing_angles) {
+        r.CHI = std::atan(r.A / r.B);
+        if (r.B < 0.) {
+            r.MU = k.half_pi - d.pitch - e.NUP - r.CHI;
+            r.PHI = k.three_half_pi - f.pitch - e.LAM - r.CHI;
+        } else {
+            r.MU = -k.half_pi - d.pitch - e.NUP - r.CHI;
+            r.PHI = k.half_pi - f.pitch - e.LAM - r.CHI;
+        }
+    } else {
+        r.CHI = std::atan2(r.A, r.B);
+        r.MU = std::remainder(-k.half_pi - d.pitch - e.NUP - r.CHI, 2 * k.pi);
+        r.PHI = std::remainder(k.half_pi - f.pitch - e.LAM - r.CHI, 2 * k.pi);
+    }
+    r.CHID = (r.B * r.AD - r.A * r.BD) / (r.LT * r.LT);
+    r.MUD = -d.pitch_rate - r.CHID;
+    r.PHID = -f.pitch_rate - r.CHID;
+    return r;
+}
+
+RiserLever riser_lever(const Attitudes& a, const RiserEnds& e) {
+    return {e.ABAR * a.sin_pitch + e.BBAR * a.cos_pitch,
+            -e.ABAR * a.cos_pitch + e.BBAR * a.sin_pitch,
+            -e.APBAR * a.sin_decel_pitch - e.BPBAR * a.cos_decel_pitch,
+            e.APBAR * a.cos_decel_pitch - e.BPBAR * a.sin_decel_pitch};
+}
+
+}  // namespace paraload

@@ -1,0 +1,95 @@
+// The confluence-point iteration of SUBR (manual section III-2, end): the
+// bridle legs (and, if elastic, the suspension lines) stretch under the riser
+// tension, which moves the confluence points, which changes the riser's
+// length, angle and tension; repeat until the pull-off angle settles.
+//
+// Two policies share one pass:
+//  - lagged (1973): SUBR starts each call from the geometry, stiffness and
+//    sector limits left by the previous call (TetherMemory, updated in
+//    place) and stops when phi changes by no more than 0.0083 rad, after at
+//    most 10 passes. In practice one pass: the bridle is stretched with the
+//    tension of the previous call's geometry.
+//  - converged (manual): every call starts from the same unstretched
+//    reference and iterates to a tight tolerance, so the result is a
+//    function of the state alone.
+#pragma once
+
+#include "paraload/case.hpp"
+#include "paraload/dynamics/state.hpp"
+#include "paraload/math/constants.hpp"
+#include "paraload/tether/bridle_geometry.hpp"
+#include "paraload/tether/riser_kinematics.hpp"
+#include "paraload/tether/suspension_lines.hpp"
+
+namespace paraload {
+
+enum class BridleConfiguration {
+    both_legs,         // riser at the confluence point (A0BAR, B0BAR)
+    at_attach_point2,  // leg 1 slack: riser + leg 2 from attach point 2
+    at_attach_point1,  // leg 2 slack: riser + leg 1 from attach point 1
+};
+
+struct TetherParams {
+    Bridle bridle;
+    SuspensionLines suspension;
+    double riser_length = 0;                  // LTR
+    double damping = 0;                       // C
+    Table1D line_stiffness;                   // KKS against TTENS
+    BridleStiffness unstretched_stiffness{};  // KBT, KBL of the unstretched bridle
+    bool stiffness_follows_stretch = false;
+    bool rigid_legs = false;
+    bool elastic_suspension = false;
+    bool listing_angles = true;
+    AngleConstants k = AngleConstants::exact();
+};
+
+// SUBR's variables that survive from one call to the next.
+struct TetherMemory {
+    BridleGeometry bridle{};          // the last BRIDLE result
+    SuspensionGeometry suspension{};  // the last SUSPEN result
+    RiserEnds ends{};                 // ABAR, BBAR, LAM; APBAR, BPBAR, NUP
+    double stiffness = 0;             // K
+    double unstretched_length = 0;    // LT0
+    double sector1 = 0, sector2 = 0;  // PHI1, PHI2
+    BridleConfiguration configuration = BridleConfiguration::both_legs;
+};
+
+// The memory before the first call: unstretched bridle and lines, K = KSPKB.
+TetherMemory initial_tether_memory(const TetherParams& p, const BridleGeometry& bridle,
+                                   const SuspensionGeometry& suspension, double kspkb);
+
+struct IterationPolicy {
+    double phi_tolerance;      // [rad]
+    bool check_tension;        // also require the tension to settle (1973: phi only)
+    double tension_tolerance;  // relative, plus 1e-6 N absolute
+    int max_passes;
+    static IterationPolicy listing_1973() { return {.0083, false, 0., 10}; }
+    static IterationPolicy converged() { return {1e-10, true, 1e-10, 60}; }
+};
+
+struct TetherSolution {
+    RiserKinematics riser{};
+    RiserEnds ends{};
+    double tension = 0;               // TENS
+    double damping_force = 0;         // DAMP
+    double stiffness = 0;             // K
+    double line_stiffness = 0;        // KS
+    double unstretched_length = 0;    // LT0
+    double sector1 = 0, sector2 = 0;  // PHI1, PHI2
+    BridleConfiguration configuration = BridleConfiguration::both_legs;
+    int passes = 0;
+    bool converged = true;
+    bool tension_out_of_table = false;  // TENS beyond the KKS table
+};
+
+// Solves the riser at state `s`. `memory` is read and updated (lagged) or
+// used as the starting point only (pass a copy of the reference).
+// `decelerator` is the decelerator's state as the integrator holds it: under
+// the lagged policy with elastic suspension lines the listing's SUSPEN moves
+// the decelerator's c.g. (XP, ZP) so that its confluence point stays where
+// the riser ends; nothing else writes to it.
+TetherSolution solve_tether(const TetherParams& p, const State& s, const Attitudes& att,
+                            TetherMemory& memory, const IterationPolicy& policy,
+                            BodyState* decelerator);
+
+}  // namespace paraload
