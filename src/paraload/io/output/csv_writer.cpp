@@ -1,0 +1,46 @@
+#include "paraload/io/output/csv_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace paraload {
+namespace {
+
+void append_value(std::string& line, double v) {
+    if (!std::isfinite(v)) {
+        line += "nan";
+        return;
+    }
+    char buffer[32];  // the longest shortest form of a double is 24 characters
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    line.append(buffer, ec == std::errc{} ? end : buffer);
+}
+
+}  // namespace
+
+void write_csv_header(std::ostream& out) {
+    std::string line = "RUN";
+    for (const PrintColumn& column : kPrintColumnTable) {
+        line += ',';
+        line += column.name;
+    }
+    line += '\n';
+    out << line;
+}
+
+void write_csv_rows(std::ostream& out, const RunResult& result) {
+    const std::string run = std::to_string(result.run_number);
+    std::string line;
+    for (const PrintRecord& block : result.blocks) {
+        line = run;
+        for (const PrintColumn& column : kPrintColumnTable) {
+            line += ',';
+            append_value(line, block.*column.field);
+        }
+        line += '\n';
+        out << line;
+    }
+}
+
+}  // namespace paraload

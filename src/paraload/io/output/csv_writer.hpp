@@ -1,0 +1,23 @@
+// The printed blocks of a run as CSV: one row per printed block, the 84
+// quantities of the listing at full precision, for comparing runs without the
+// listing's rounding.
+//
+// Header: RUN followed by the FORTRAN names of kPrintColumnTable (T, X, XD,
+// ... VG), the header of the manual's sample rows. Values are the shortest
+// text that reads back to the same double (std::to_chars); a NaN or an
+// infinity is written `nan` (the run control reports how it arose).
+#pragma once
+
+#include <ostream>
+
+#include "paraload/run/run_result.hpp"
+
+namespace paraload {
+
+void write_csv_header(std::ostream& out);
+
+// Every printed block, including the one after "RUN ENDED BY CONSTRAINT";
+// the first column is result.run_number.
+void write_csv_rows(std::ostream& out, const RunResult& result);
+
+}  // namespace paraload

@@ -1,0 +1,31 @@
+// The printed listing of one run, laid out as the 1973 program printed it
+// (manual section IV-2 and its sample pages), so that it can be laid beside
+// an archived ZK886 listing:
+//
+//   - the initial-geometry page of BRIDLE (FORMATs 53-56): the CONT title,
+//     "INITIAL VALUES, ENGINEERING UNITS ARE METRIC ...", 4 heading rows and
+//     the 46 values;
+//   - the input echo of the main program (FORMATs 55, 56, 53, 58-60): ATMOS,
+//     TIMEI + TTI(16), AREAI + SSPI(16), KKS(8), TTENS(8);
+//   - the aerodynamic pages (FORMATs 17, 18, 3-16): angle arrays in degrees,
+//     Mach arrays and the 8 coefficient arrays, each padded with zeros to the
+//     1973 size (8 Mach x 16 angles) as the 1973 arrays were;
+//   - the output blocks (FORMAT 51), under the 7 heading rows of FORMAT 50,
+//     repeated on a new page every 6 blocks; the final block after FORMAT 52
+//     "RUN ENDED BY CONSTRAINT"; each diagnostic after the block it follows.
+//
+// Carriage control is interpreted, not printed: a record whose control
+// character is '1' starts with a form feed '\f', a blank control character is
+// dropped. Trailing blanks are not written. Lines end with '\n'.
+#pragma once
+
+#include <ostream>
+
+#include "paraload/case.hpp"
+#include "paraload/run/run_result.hpp"
+
+namespace paraload {
+
+void write_listing(std::ostream& out, const Case& c, const RunResult& result);
+
+}  // namespace paraload
