@@ -82,6 +82,21 @@ paraload::ModelOptions options_from(const RunArgs& a) {
     return o;
 }
 
+std::string summary_line(const std::string& deck, const paraload::RunResult& r) {
+    using paraload::EndReason;
+    const char* why = r.end_reason == EndReason::end_time       ? "time (T > TTT)"
+                      : r.end_reason == EndReason::end_altitude ? "altitude (Z < HHH)"
+                                                                : "numerical failure";
+    char buf[400];
+    const double t_end = r.blocks.empty() ? 0. : r.blocks.back().time;
+    std::snprintf(buf, sizeof buf,
+                  "%s: run %d: ended by %s at T = %.3f s; peak riser tension %.1f N at T = %.3f "
+                  "s; %ld steps, %ld evaluations",
+                  deck.c_str(), r.run_number, why, t_end, r.peak_tension, r.peak_tension_time,
+                  r.steps, r.rhs_evaluations);
+    return buf;
+}
+
 int run_command(const RunArgs& a) {
     const paraload::ModelOptions options = options_from(a);
     // Read and check the whole deck before anything runs or is written.
@@ -101,6 +116,7 @@ int run_command(const RunArgs& a) {
         const paraload::RunResult result = paraload::run_case(model, run_number);
         paraload::write_listing(list_out, model.input, result);
         if (csv) paraload::write_csv_rows(csv->stream(), result);
+        std::cerr << summary_line(a.deck, result) << '\n';
         for (const auto& d : result.diagnostics) {
             if (d.severity == paraload::Diagnostic::Severity::fatal) {
                 std::cerr << a.deck << ": run " << run_number << ": " << d.message << '\n';
@@ -148,7 +164,9 @@ int main(int argc, char** argv) {
     std::string switch_help = "Set one model switch, NAME=on|off (repeatable). Switches:";
     for (const auto& s : paraload::model_switches())
         switch_help += "\n  " + std::string(s.name) + ": " + std::string(s.description);
-    cmd->add_option("--switch", run.switches, switch_help)->take_all();
+    cmd->add_option("--switch", run.switches, switch_help)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
     try {
         app.parse(argc, argv);

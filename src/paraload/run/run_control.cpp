@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
@@ -31,12 +32,19 @@ bool finite(const State& s) {
     return true;
 }
 
-bool finite(const Evaluation& e) {
+// The first non-finite quantity of an evaluation, or nullptr.
+const char* non_finite(const Evaluation& e) {
     const Acceleration& a = e.acceleration;
-    for (double v : {a.forebody.x, a.forebody.z, a.forebody.pitch, a.decelerator.x, a.decelerator.z,
-                     a.decelerator.pitch, e.tether.tension, e.tether.damping_force})
-        if (!std::isfinite(v)) return false;
-    return true;
+    const std::pair<const char*, double> q[] = {
+        {"TENS", e.tether.tension},      {"DAMP", e.tether.damping_force},
+        {"LT", e.tether.riser.LT},       {"XDD", a.forebody.x},
+        {"ZDD", a.forebody.z},           {"THEDD", a.forebody.pitch},
+        {"XPDD", a.decelerator.x},       {"ZPDD", a.decelerator.z},
+        {"THEPDD", a.decelerator.pitch},
+    };
+    for (const auto& [name, v] : q)
+        if (!std::isfinite(v)) return name;
+    return nullptr;
 }
 
 struct TableRange {
@@ -166,15 +174,16 @@ class Sequence {
                                        false);
     }
 
-    // One step; `check` sees every evaluation. Returns false on a fault
-    // found inside the step (the caller reports it).
+    // One step; `check(t, evaluation, at_step_start)` sees every
+    // evaluation (the first of a step is at the accepted state).
     template <typename Check>
     void step(double& t, double dt, State& s, Check&& check) {
+        int stage = 0;
         if (listing_) {
             legacy_rk4_1973_step(s, t, dt, [&](State& st, double ts) -> Acceleration {
                 ++evaluations_;
                 evaluate_listing_call(m_, ts, st, memory_, scratch_);
-                check(ts, scratch_);
+                check(ts, scratch_, stage++ == 0);
                 return scratch_.acceleration;
             });
             return;
@@ -184,7 +193,7 @@ class Sequence {
             ++evaluations_;
             const State st = unpack(xv);
             evaluate(m_, ts, st, rcs_, scratch_);
-            check(ts, scratch_);
+            check(ts, scratch_, stage++ == 0);
             dxdt = derivative(st, scratch_.acceleration);
         };
         stepper_.do_step(system, x, t, dt);
@@ -224,29 +233,35 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer)
     bool first = true;
     int since_print = 0;
     Evaluation e{};
+    State last_good = s;
+    double last_good_time = t;
     bool faulted = false;
     std::string fault;
     const char* fault_code = "";
     double fault_time = 0;
 
-    auto check = [&](double ts, const Evaluation& ev) {
+    auto check = [&](double ts, const Evaluation& ev, bool at_accepted_state) {
+        if (at_accepted_state && ev.tether.tension > result.peak_tension) {
+            result.peak_tension = ev.tether.tension;
+            result.peak_tension_time = ts;
+        }
         diag.check(ts, ev);
         if (faulted) return;
         if (ev.singular) {
             faulted = true;
             fault_code = "singular-matrix";
             fault = "the forebody's mass matrix is singular";
-        } else if (!finite(ev)) {
+        } else if (const char* q = non_finite(ev)) {
             faulted = true;
             fault_code = "non-finite";
-            fault = "a non-finite acceleration or riser force";
+            fault = std::string(q) + " is not finite";
         }
         if (faulted) fault_time = ts;
     };
 
     auto observe = [&](double ts) {
         seq.observe(ts, s, e);
-        check(ts, e);
+        check(ts, e, true);
         result.blocks.push_back(build_print_record(m, ts, s, e));
     };
 
@@ -272,6 +287,8 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer)
             observe(t);
             break;
         }
+        last_good = s;
+        last_good_time = t;
         seq.step(t, dt, s, check);
         ++result.steps;
         if (!m.options.lagged_bridle_iteration) t = phase_start + dt * ++phase_steps;
@@ -294,10 +311,11 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer)
     if (faulted) {
         result.end_reason = EndReason::numerical_failure;
         result.final_block = -1;
-        diag.fatal(fault_time, fault_code,
-                   "numerical failure at T = " + std::to_string(fault_time) + " s: " + fault +
-                       "; state " + format_state(s) +
-                       ". The run stops here; a smaller step (DT1, DT2) may help.");
+        std::ostringstream o;
+        o << "numerical failure at T = " << fault_time << " s: " << fault
+          << "; last finite state, at T = " << last_good_time << " s: " << format_state(last_good)
+          << ". The run stops here; a smaller step (DT1, DT2) may help.";
+        diag.fatal(fault_time, fault_code, o.str());
     }
     diag.finish();
     result.rhs_evaluations = seq.evaluations();

@@ -36,6 +36,9 @@ struct RunResult {
     std::vector<Diagnostic> diagnostics;
     long steps = 0;
     long rhs_evaluations = 0;
+    // Peak riser tension over every step (not only the printed blocks).
+    double peak_tension = 0;       // [N]
+    double peak_tension_time = 0;  // [s]
 };
 
 }  // namespace paraload

@@ -1,0 +1,141 @@
+// The paraload command end to end: exit codes, what is written and what is
+// not, on the sample deck, a refused deck and a run that diverges.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kData = std::string(PARALOAD_TEST_DATA) + "/validation/data/";
+const std::string kBadDecks = std::string(PARALOAD_TEST_DATA) + "/bad_decks/";
+
+struct Outcome {
+    int status;
+    std::string err;
+};
+
+class Cli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("paraload-cli-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    Outcome run(const std::string& args) {
+        const std::string err = (dir_ / "stderr.txt").string();
+        const std::string cmd = std::string(PARALOAD_EXECUTABLE) + " " + args + " >" +
+                                (dir_ / "stdout.txt").string() + " 2>" + err;
+        const int raw = std::system(cmd.c_str());
+        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(err)};
+    }
+    static std::string slurp(const fs::path& p) {
+        std::ifstream in(p);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+TEST_F(Cli, SampleDeckWritesListingAndCsv) {
+    const Outcome o =
+        run("run " + kData + "sample.deck --csv " + path("s.csv") + " --listing " + path("s.lst"));
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("peak riser tension"), std::string::npos) << o.err;
+    std::ifstream csv(path("s.csv")), ref(kData + "manual_sample_rows.csv");
+    std::string header, ref_header;
+    std::getline(csv, header);
+    std::getline(ref, ref_header);
+    if (!ref_header.empty() && ref_header.back() == '\r') ref_header.pop_back();
+    EXPECT_EQ(header, "RUN," + ref_header);
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) {
+        EXPECT_EQ(line.rfind("1,", 0), 0u);
+        ++rows;
+    }
+    EXPECT_EQ(rows, 282);  // blocks at 0, 0.05, ..., 14.0 and the final block
+    const std::string listing = slurp(path("s.lst"));
+    EXPECT_NE(listing.find("RUN ENDED BY CONSTRAINT"), std::string::npos);
+    EXPECT_NE(listing.find("INITIAL VALUES, ENGINEERING UNITS ARE METRIC"), std::string::npos);
+    EXPECT_FALSE(fs::exists(path("s.csv.tmp")));
+}
+
+TEST_F(Cli, RefusedDeckWritesNothing) {
+    const Outcome o = run("run " + kBadDecks + "letter_in_field.deck --csv " + path("s.csv") +
+                          " --listing " + path("s.lst"));
+    EXPECT_EQ(o.status, 1);
+    EXPECT_NE(o.err.find("letter_in_field.deck:card 156:field DT1: expected a number"),
+              std::string::npos)
+        << o.err;
+    EXPECT_FALSE(fs::exists(path("s.csv")));
+    EXPECT_FALSE(fs::exists(path("s.lst")));
+    EXPECT_FALSE(fs::exists(path("s.csv.tmp")));
+    EXPECT_TRUE(slurp(dir_ / "stdout.txt").empty());
+}
+
+TEST_F(Cli, DivergingRunStopsAndLeavesPartialFiles) {
+    // The sample with DT = 0.5 s: the riser's spring-mass period is about
+    // 0.4 s (K = 5.6e5 N/m, reduced mass 2300 kg), so RK4 goes unstable
+    // within a few steps.
+    std::ofstream(path("s.csv")) << "stale output of an earlier run\n";
+    const Outcome o = run("run " + kData + "sample_dt_0.5.deck --csv " + path("s.csv"));
+    EXPECT_EQ(o.status, 3);
+    EXPECT_NE(o.err.find("numerical failure at T = "), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("last finite state"), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(path("s.csv")));
+    EXPECT_TRUE(fs::exists(path("s.csv.partial")));
+    EXPECT_NE(slurp(dir_ / "stdout.txt").find("FATAL: numerical failure"), std::string::npos);
+}
+
+TEST_F(Cli, TwoRunsAreNumbered) {
+    // The sample's case part twice, the second from 5000 m.
+    std::ifstream in(kData + "sample.deck");
+    std::vector<std::string> cards;
+    for (std::string l; std::getline(in, l);) cards.push_back(l);
+    ASSERT_EQ(cards.size(), 161u);
+    std::ofstream out(path("two.deck"));
+    for (std::size_t i = 0; i < 160; ++i) out << cards[i] << '\n';
+    std::string first = cards[149];
+    first.replace(10, 10, "     5000.");
+    out << first << '\n';
+    for (std::size_t i = 150; i < 161; ++i) out << cards[i] << '\n';
+    out.close();
+    const Outcome o =
+        run("run " + path("two.deck") + " --csv " + path("s.csv") + " --listing " + path("s.lst"));
+    ASSERT_EQ(o.status, 0) << o.err;
+    std::ifstream csv(path("s.csv"));
+    std::string line;
+    std::getline(csv, line);
+    int run1 = 0, run2 = 0;
+    while (std::getline(csv, line)) (line.rfind("1,", 0) == 0 ? run1 : run2)++;
+    EXPECT_GT(run1, 0);
+    EXPECT_GT(run2, 0);
+    EXPECT_NE(o.err.find("run 2:"), std::string::npos);
+}
+
+TEST_F(Cli, UsageErrors) {
+    EXPECT_EQ(run("").status, 2);
+    EXPECT_EQ(run("run").status, 2);
+    EXPECT_EQ(run("run " + kData + "sample.deck --equations 1974").status, 2);
+    const Outcome o = run("run " + kData + "sample.deck --switch bogus=on");
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("unknown model switch 'bogus'"), std::string::npos) << o.err;
+    EXPECT_EQ(run("--help").status, 0);
+    EXPECT_EQ(run("run --help").status, 0);
+}
+
+}  // namespace
