@@ -24,38 +24,67 @@ TetherMemory initial_tether_memory(const TetherParams& p, const BridleGeometry& 
 
 namespace {
 
-// One pass of the iteration: choose the bridle configuration from phi, move
-// the confluence points under `tension`, and set K and LT0 to match.
-// Returns the line stiffness KS used.
-double bridle_pass(const TetherParams& p, TetherMemory& m, double tension, double phi,
-                   bool& out_of_table) {
+// SUBR's test: phi against the sector limits of the point in use.
+BridleConfiguration listing_choice(const TetherMemory& m, double phi) {
+    if (phi < -m.sector1) return BridleConfiguration::at_attach_point1;
+    if (phi > m.sector2) return BridleConfiguration::at_attach_point2;
+    return BridleConfiguration::both_legs;
+}
+
+// The pull's angle from the two-leg confluence point, wrapped about the
+// centre of the sector in which both legs are taut. The boundaries of the
+// three configurations are rays through that point (a leg's line), so this
+// choice agrees with the geometry on either side of them.
+double two_leg_pull_angle(const TetherParams& p, const State& s, const Attitudes& att,
+                          const TetherMemory& m, const RiserKinematics& current) {
+    double phi = current.PHI;
+    if (m.configuration != BridleConfiguration::both_legs) {
+        RiserEnds two_leg = m.ends;
+        two_leg.ABAR = m.bridle.A0BAR;
+        two_leg.BBAR = m.bridle.B0BAR;
+        two_leg.LAM = m.bridle.NU;
+        phi = riser_kinematics(s, att, two_leg, p.k, p.listing_angles).PHI;
+    }
+    const double centre = 0.5 * (m.bridle.SIG2 - m.bridle.SIG1);
+    return centre + std::remainder(phi - centre, 2 * p.k.pi);
+}
+
+BridleConfiguration geometric_choice(const TetherMemory& m, double phi_two_leg) {
+    if (phi_two_leg < -m.bridle.SIG1) return BridleConfiguration::at_attach_point1;
+    if (phi_two_leg > m.bridle.SIG2) return BridleConfiguration::at_attach_point2;
+    return BridleConfiguration::both_legs;
+}
+
+// One pass of the iteration: put the riser on the chosen configuration, move
+// the confluence point under `tension` pulling at `phi`, and set K and LT0
+// to match. Returns the line stiffness KS used.
+double bridle_pass(const TetherParams& p, TetherMemory& m, BridleConfiguration choice,
+                   double tension, double phi, bool& out_of_table) {
     const Lookup1D ks = lookup(p.line_stiffness, tension);
     out_of_table = out_of_table || ks.out_of_range;
     const Bridle& b = p.bridle;
     const double kh1 = p.rigid_legs ? std::numeric_limits<double>::infinity() : b.leg1_stiffness;
     const double kh2 = p.rigid_legs ? std::numeric_limits<double>::infinity() : b.leg2_stiffness;
-    if (phi > m.sector2 || phi < -m.sector1) {
-        if (phi < -m.sector1) {
-            m.configuration = BridleConfiguration::at_attach_point1;
-            m.ends.ABAR = b.attach1_axial;
-            m.ends.BBAR = b.attach1_lateral;
-            m.unstretched_length = p.riser_length + b.leg1_length;
-            m.stiffness = system_stiffness(ks.value, kh1);
-            m.sector1 = m.bridle.ETA1;
-            m.ends.LAM = m.bridle.LAM1;
-        } else {
-            m.configuration = BridleConfiguration::at_attach_point2;
-            m.ends.ABAR = b.attach2_axial;
-            m.ends.BBAR = b.attach2_lateral;
-            m.unstretched_length = p.riser_length + b.leg2_length;
-            m.stiffness = system_stiffness(ks.value, kh2);
-            m.sector2 = m.bridle.ETA2;
-            m.ends.LAM = m.bridle.LAM2;
-            if (m.ends.LAM > p.k.pi) m.ends.LAM = m.bridle.LAM2 - p.k.two_pi_bridle;
-        }
+    m.configuration = choice;
+    if (choice == BridleConfiguration::at_attach_point1) {
+        m.ends.ABAR = b.attach1_axial;
+        m.ends.BBAR = b.attach1_lateral;
+        m.unstretched_length = p.riser_length + b.leg1_length;
+        m.stiffness = system_stiffness(ks.value, kh1);
+        m.sector1 = m.bridle.ETA1;
+        m.ends.LAM = m.bridle.LAM1;
         return ks.value;
     }
-    m.configuration = BridleConfiguration::both_legs;
+    if (choice == BridleConfiguration::at_attach_point2) {
+        m.ends.ABAR = b.attach2_axial;
+        m.ends.BBAR = b.attach2_lateral;
+        m.unstretched_length = p.riser_length + b.leg2_length;
+        m.stiffness = system_stiffness(ks.value, kh2);
+        m.sector2 = m.bridle.ETA2;
+        m.ends.LAM = m.bridle.LAM2;
+        if (m.ends.LAM > p.k.pi) m.ends.LAM = m.bridle.LAM2 - p.k.two_pi_bridle;
+        return ks.value;
+    }
     double kphi = std::numeric_limits<double>::infinity();
     if (!p.rigid_legs) {
         const LegStretch d = leg_stretch(tension, phi, m.bridle.SIG1, m.bridle.SIG2, kh1, kh2);
@@ -117,7 +146,15 @@ TetherSolution solve_tether(const TetherParams& p, const State& s_in, const Atti
     for (int pass = 1;; ++pass) {
         const double phi_before = r.PHI;
         const double tension_before = tension;
-        const double ks = bridle_pass(p, m, tension, r.PHI, out.tension_out_of_table);
+        double phi = r.PHI;
+        BridleConfiguration choice;
+        if (policy.geometric_configuration) {
+            phi = two_leg_pull_angle(p, s, att, m, r);
+            choice = geometric_choice(m, phi);
+        } else {
+            choice = listing_choice(m, phi);
+        }
+        const double ks = bridle_pass(p, m, choice, tension, phi, out.tension_out_of_table);
         out.line_stiffness = ks;
         if (p.elastic_suspension) {
             suspension_pass(p, m, tension, ks, r.MU);

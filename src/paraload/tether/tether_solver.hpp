@@ -63,8 +63,16 @@ struct IterationPolicy {
     bool check_tension;        // also require the tension to settle (1973: phi only)
     double tension_tolerance;  // relative, plus 1e-6 N absolute
     int max_passes;
-    static IterationPolicy listing_1973() { return {.0083, false, 0., 10}; }
-    static IterationPolicy converged() { return {1e-10, true, 1e-10, 60}; }
+    // How a pass chooses the bridle configuration.
+    //  false (1973): phi measured from the point in use (LAM), against the
+    //    limits in use (PHI1, PHI2: the sigmas with both legs taut, the etas
+    //    once a leg is slack), unwrapped.
+    //  true: the pull's direction from the two-leg confluence point against
+    //    the sector (-SIG1, SIG2), wrapped about the sector's centre, so the
+    //    choice is a function of where the riser goes, at any attitude.
+    bool geometric_configuration;
+    static IterationPolicy listing_1973() { return {.0083, false, 0., 10, false}; }
+    static IterationPolicy converged() { return {1e-10, true, 1e-10, 60, true}; }
 };
 
 struct TetherSolution {
