@@ -17,6 +17,12 @@ add_compile_options(-Wall -Wextra)
 if(PARALOAD_WERROR)
   add_compile_options(-Werror)
 endif()
+# GCC 12 at -O2 reports std::string concatenation from libstdc++'s own
+# inline code as overlapping memcpy (-Wrestrict false positive, GCC bug
+# 105329); it is not our code, so that one diagnostic is off.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  add_compile_options(-Wno-restrict)
+endif()
 # Reproducible floating point: no fused multiply-add contraction, so the 1973
 # equations give the same bits on every x86-64 machine.
 add_compile_options(-ffp-contract=off)
@@ -28,13 +34,16 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # The library: physics, run control and file formats. No part of the physics
 # does I/O; io/ holds the readers and writers.
 file(GLOB_RECURSE PARALOAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/paraload/*.cpp)
 add_library(paraload_core STATIC ${PARALOAD_SOURCES})
 target_include_directories(paraload_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers)
+target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers tomlplusplus::tomlplusplus
+                      nlohmann_json::nlohmann_json)
 
 add_executable(paraload app/main.cpp)
 target_link_libraries(paraload PRIVATE paraload_core CLI11::CLI11)

@@ -24,7 +24,8 @@ namespace paraload {
 namespace {
 
 const char* const kSampleRows = PARALOAD_TEST_DATA "/validation/data/manual_sample_rows.csv";
-const char* const kSampleGeometry = PARALOAD_TEST_DATA "/validation/data/manual_initial_geometry.csv";
+const char* const kSampleGeometry =
+    PARALOAD_TEST_DATA "/validation/data/manual_initial_geometry.csv";
 
 std::vector<std::string> split(const std::string& text, char sep) {
     std::vector<std::string> out;

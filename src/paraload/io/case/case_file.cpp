@@ -1,0 +1,936 @@
+#include "paraload/io/case/case_file.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "paraload/io/case/case_keys.hpp"
+#include "paraload/io/case_validation.hpp"
+#include "paraload/io/units.hpp"
+
+namespace paraload {
+
+namespace {
+
+std::vector<std::string_view> split(std::string_view path) {
+    std::vector<std::string_view> parts;
+    std::size_t start = 0;
+    while (true) {
+        const auto dot = path.find('.', start);
+        parts.push_back(path.substr(start, dot - start));
+        if (dot == std::string_view::npos) return parts;
+        start = dot + 1;
+    }
+}
+
+std::string join(const std::vector<std::string_view>& parts, std::size_t n) {
+    std::string s;
+    for (std::size_t i = 0; i < n; ++i) s += (i ? "." : "") + std::string(parts[i]);
+    return s;
+}
+
+std::string shortest(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+std::string quoted(std::string_view s) {
+    std::string q(s.substr(0, 60));
+    if (s.size() > 60) q += "...";
+    return "\"" + q + "\"";
+}
+
+int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+std::string describe(const toml::node& n) {
+    switch (n.type()) {
+        case toml::node_type::string:
+            return "the string " + quoted(n.as_string()->get());
+        case toml::node_type::integer:
+            return "the integer " + std::to_string(n.as_integer()->get());
+        case toml::node_type::floating_point:
+            return "the number " + shortest(n.as_floating_point()->get());
+        case toml::node_type::boolean:
+            return std::string("the boolean ") + (n.as_boolean()->get() ? "true" : "false");
+        case toml::node_type::array:
+            return "an array";
+        case toml::node_type::table:
+            return "a table";
+        case toml::node_type::date:
+            return "a date";
+        case toml::node_type::time:
+            return "a time";
+        case toml::node_type::date_time:
+            return "a date-time";
+        case toml::node_type::none:
+            break;
+    }
+    return "nothing";
+}
+
+std::optional<double> number_of(const toml::node& n) {
+    if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+    if (const auto* f = n.as_floating_point()) return f->get();
+    return std::nullopt;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// The keys the reader looks up, as a tree of dotted paths: a key of the file
+// that is neither one of them nor a table on the way to one is unknown.
+class KnownKeys {
+  public:
+    void add(std::string_view path, bool hidden = false) {
+        const auto parts = split(path);
+        for (std::size_t n = 1; n <= parts.size(); ++n) {
+            const std::string p = join(parts, n);
+            if (n == parts.size()) {
+                leaves_.insert(p);
+            } else {
+                tables_.insert(p);
+            }
+            const std::string parent = join(parts, n - 1);
+            auto& kids = children_[parent];
+            if (std::find(kids.begin(), kids.end(), std::string(parts[n - 1])) == kids.end()) {
+                kids.emplace_back(parts[n - 1]);
+                if (hidden && n == parts.size()) hidden_.insert(p);
+            }
+        }
+    }
+    bool leaf(const std::string& p) const { return leaves_.count(p) > 0; }
+    bool table(const std::string& p) const { return tables_.count(p) > 0; }
+    // The visible keys of table `parent` ("" for the top level).
+    std::vector<std::string> children(const std::string& parent) const {
+        std::vector<std::string> out;
+        const auto it = children_.find(parent);
+        if (it == children_.end()) return out;
+        for (const auto& k : it->second)
+            if (!hidden_.count(parent.empty() ? k : parent + "." + k)) out.push_back(k);
+        return out;
+    }
+
+  private:
+    std::set<std::string> leaves_, tables_, hidden_;
+    std::map<std::string, std::vector<std::string>> children_;
+};
+
+// One table of keys a run reads: a [[runs]] entry (prefix "runs[2].") or
+// the top level (prefix "").
+struct Layer {
+    const toml::table* table = nullptr;
+    std::string prefix;
+    int line = 0;  // the [[runs]] entry's line; 0 for the top level
+};
+
+struct Lookup {
+    const toml::node* node = nullptr;
+    const toml::table* parent = nullptr;  // the table holding the key
+    const Layer* layer = nullptr;
+    std::string display;  // the key path as the user wrote it (with the layer's prefix)
+    int line = 0;         // the node's line, or where the missing key belongs
+};
+
+// A problem found while reading one run, before its file and run are known.
+struct Found {
+    int line = 0;
+    std::string field;
+    std::string message;
+};
+
+// Reads one run's Case from its layers (the run's [[runs]] entry first, then
+// the top level).
+class RunReader {
+  public:
+    RunReader(std::vector<Layer> layers, KnownKeys& known, const std::string& file, int run_number)
+        : layers_(std::move(layers)), known_(known), file_(file), run_number_(run_number) {}
+
+    std::vector<Found> problems;
+
+    CaseRun read() {
+        CaseRun run;
+        Case& c = run.input;
+        read_titles(c.titles);
+        read_model(run);
+        read_forebody(c.forebody);
+        read_decelerator(c.decelerator);
+        read_riser(c.riser);
+        read_bridle(c.bridle);
+        read_suspension(c.suspension);
+        read_gust(c.gust);
+        read_reaction_control(c.reaction_control);
+        read_initial(c.initial);
+        read_run_control(c.run);
+        c.origin = {file_, run_number_, layers_.front().line > 0 ? layers_.front().line : 1};
+        validate(c);
+        return run;
+    }
+
+  private:
+    // --- Lookup ------------------------------------------------------------
+
+    Lookup find(std::string_view path, bool hidden = false) {
+        known_.add(path, hidden);
+        const auto parts = split(path);
+        Lookup missing;
+        missing.display = std::string(path);
+        std::size_t best_depth = 0;
+        for (const Layer& layer : layers_) {
+            const toml::table* t = layer.table;
+            std::size_t depth = 0;
+            bool broken = false;
+            for (; depth + 1 < parts.size(); ++depth) {
+                const toml::node* n = t->get(parts[depth]);
+                if (n == nullptr) break;
+                if (!n->is_table()) {
+                    table_expected(layer.prefix + join(parts, depth + 1), *n);
+                    broken = true;
+                    break;
+                }
+                t = n->as_table();
+            }
+            if (broken) {
+                missing.line = -1;  // reported
+                break;
+            }
+            if (depth + 1 == parts.size()) {
+                if (const toml::node* n = t->get(parts.back())) {
+                    return {n, t, &layer, layer.prefix + std::string(path), line_of(*n)};
+                }
+            }
+            // Where the missing key belongs: the deepest table on its path.
+            const int table_line = depth > 0 ? line_of(*t) : layer.line;
+            if (missing.line == 0 || depth > best_depth) {
+                if (table_line > 0) {
+                    missing.line = table_line;
+                    best_depth = depth;
+                }
+            }
+        }
+        return missing;
+    }
+
+    void table_expected(const std::string& display, const toml::node& n) {
+        if (!reported_tables_.insert(display).second) return;
+        add(line_of(n), display,
+            "expected a table of keys (a [" + display + "] section or { ... }), found " +
+                describe(n));
+    }
+
+    void add(int line, std::string field, std::string message) {
+        problems.push_back({line, std::move(field), std::move(message)});
+    }
+
+    void bad(std::string_view path) { bad_.insert(std::string(path)); }
+    bool is_bad(const std::string& path) const { return bad_.count(path) > 0; }
+
+    // A required key that is absent.
+    void missing(const Lookup& l, std::string_view path, const std::string& expected) {
+        bad(path);
+        if (l.line < 0) return;  // a table on its path is not a table: reported
+        add(l.line, l.display, "expected " + expected + ", found no value (the key is required)");
+    }
+
+    static Dimension dimension(std::string_view path) {
+        const CaseKey* k = case_key_at(path);
+        return k ? k->dimension : Dimension::dimensionless;
+    }
+
+    // --- Values ------------------------------------------------------------
+
+    std::string text(std::string_view path) {
+        const Lookup l = find(path);
+        if (l.node == nullptr) return {};
+        if (const auto* s = l.node->as_string()) return s->get();
+        add(l.line, l.display, "expected a string (text in quotes), found " + describe(*l.node));
+        bad(path);
+        return {};
+    }
+
+    std::optional<bool> flag(std::string_view path) {
+        const Lookup l = find(path);
+        if (l.node == nullptr) return std::nullopt;
+        if (const auto* b = l.node->as_boolean()) return b->get();
+        add(l.line, l.display, "expected true or false, found " + describe(*l.node));
+        return std::nullopt;
+    }
+
+    bool present(std::string_view path) {
+        known_.add(path);
+        return find(path).node != nullptr;
+    }
+
+    // A quantity: a number in SI or a string with a unit. Absent: `fallback`,
+    // or a problem when there is none.
+    double quantity(std::string_view path, std::optional<double> fallback = std::nullopt) {
+        const Dimension dim = dimension(path);
+        const Lookup l = find(path);
+        if (l.node == nullptr) {
+            if (fallback) return *fallback;
+            missing(l, path, expected_quantity(dim));
+            return 0;
+        }
+        if (const auto v = number_of(*l.node)) return *v;
+        if (const auto* s = l.node->as_string()) {
+            const auto q = parse_quantity(s->get(), dim);
+            if (q.si) return *q.si;
+            add(l.line, l.display, q.error);
+        } else {
+            add(l.line, l.display,
+                "expected " + expected_quantity(dim) + ", found " + describe(*l.node));
+        }
+        bad(path);
+        return 0;
+    }
+
+    // A whole number of steps.
+    int count(std::string_view path, int fallback) {
+        const Lookup l = find(path);
+        if (l.node == nullptr) return fallback;
+        if (const auto* i = l.node->as_integer()) {
+            const auto v = i->get();
+            if (v >= INT_MIN && v <= INT_MAX) return static_cast<int>(v);
+        }
+        add(l.line, l.display,
+            "expected a whole number of steps (an integer such as 2), found " +
+                describe(*l.node));
+        bad(path);
+        return 1;
+    }
+
+    // An array of quantities: numbers in SI or strings with units, or numbers
+    // in the unit of a sibling key `NAME_unit`.
+    std::vector<double> series(std::string_view path, bool required = true) {
+        const Dimension dim = dimension(path);
+        const std::string unit_key = std::string(path) + "_unit";
+        if (dim != Dimension::dimensionless) known_.add(unit_key, true);
+        const Lookup l = find(path);
+        if (l.node == nullptr) {
+            if (required) missing(l, path, "an array, each element " + expected_quantity(dim));
+            return {};
+        }
+        const auto* array = l.node->as_array();
+        if (array == nullptr) {
+            add(l.line, l.display,
+                "expected an array, each element " + expected_quantity(dim) + ", found " +
+                    describe(*l.node));
+            bad(path);
+            return {};
+        }
+        // The unit key counts only beside the array, in the same table.
+        const Unit* unit = nullptr;
+        std::string unit_display;
+        if (dim != Dimension::dimensionless) {
+            const auto last = split(path).back();
+            if (const toml::node* u = l.parent->get(std::string(last) + "_unit")) {
+                unit_display = l.display + "_unit";
+                const auto* s = u->as_string();
+                unit = s ? find_unit(s->get()) : nullptr;
+                if (unit == nullptr || unit->dimension != dim) {
+                    add(line_of(*u), unit_display,
+                        "expected the unit of " + std::string(dimension_name(dim)) + " (" +
+                            unit_list(dim) + "), found " + describe(*u) +
+                            (s && unit ? ", which is " + std::string(dimension_name(unit->dimension))
+                                       : s ? ", an unknown unit" : ""));
+                    bad(path);
+                    return {};
+                }
+            }
+        }
+        std::vector<double> out;
+        bool ok = true;
+        for (std::size_t i = 0; i < array->size(); ++i) {
+            const toml::node& e = *array->get(i);
+            const std::string at = l.display + "[" + std::to_string(i + 1) + "]";
+            if (const auto v = number_of(e)) {
+                out.push_back(unit ? *v * unit->factor : *v);
+                continue;
+            }
+            ok = false;
+            out.push_back(0);
+            if (const auto* s = e.as_string(); s && unit == nullptr) {
+                const auto q = parse_quantity(s->get(), dim);
+                if (q.si) {
+                    out.back() = *q.si;
+                    ok = true;
+                    continue;
+                }
+                add(line_of(e), at, q.error);
+            } else if (unit != nullptr) {
+                add(line_of(e), at,
+                    "expected a number in " + std::string(unit->name) + " (the unit given by " +
+                        unit_display + "), found " + describe(e));
+            } else {
+                add(line_of(e), at, "expected " + expected_quantity(dim) + ", found " + describe(e));
+            }
+        }
+        if (!ok) bad(path);
+        return out;
+    }
+
+    // Coefficients: one row per Mach number, one value per angle of attack,
+    // flattened row-major. `rows`, `columns` are checked when known.
+    std::vector<double> grid(std::string_view path, std::size_t rows, std::size_t columns,
+                             bool shape_known, const std::string& mach_key,
+                             const std::string& alpha_key) {
+        const Lookup l = find(path);
+        const std::string expected =
+            "an array of rows of numbers, one row per Mach number of " + mach_key;
+        if (l.node == nullptr) {
+            missing(l, path, expected);
+            return {};
+        }
+        const auto* array = l.node->as_array();
+        if (array == nullptr) {
+            add(l.line, l.display, "expected " + expected + ", found " + describe(*l.node));
+            bad(path);
+            return {};
+        }
+        bool ok = true;
+        if (shape_known && array->size() != rows) {
+            add(l.line, l.display,
+                "expected " + std::to_string(rows) + " rows (one per Mach number of " + mach_key +
+                    "), found " + std::to_string(array->size()));
+            ok = false;
+        }
+        std::vector<double> out;
+        for (std::size_t i = 0; i < array->size(); ++i) {
+            const toml::node& r = *array->get(i);
+            const std::string row_at = l.display + "[" + std::to_string(i + 1) + "]";
+            const auto* row = r.as_array();
+            if (row == nullptr) {
+                add(line_of(r), row_at,
+                    "expected a row of numbers (one per angle of attack of " + alpha_key +
+                        "), found " + describe(r));
+                ok = false;
+                continue;
+            }
+            if (shape_known && row->size() != columns) {
+                add(line_of(r), row_at,
+                    "expected " + std::to_string(columns) + " values (one per angle of attack of " +
+                        alpha_key + "), found " + std::to_string(row->size()));
+                ok = false;
+            }
+            for (std::size_t j = 0; j < row->size(); ++j) {
+                const toml::node& e = *row->get(j);
+                if (const auto v = number_of(e)) {
+                    out.push_back(*v);
+                    continue;
+                }
+                out.push_back(0);
+                add(line_of(e), row_at + "[" + std::to_string(j + 1) + "]",
+                    "expected a number, found " + describe(e));
+                ok = false;
+            }
+        }
+        if (!ok) bad(path);
+        return out;
+    }
+
+    // Arrays `names` of `group` against the abscissae `x_name`: one value per point.
+    void same_length(const std::string& group, const std::string& x_name, std::size_t n,
+                     std::initializer_list<std::pair<const char*, std::vector<double>*>> ys) {
+        const std::string x_path = group + "." + x_name;
+        for (const auto& [name, y] : ys) {
+            const std::string path = group + "." + name;
+            if (is_bad(x_path)) bad(path);
+            if (is_bad(path) || is_bad(x_path) || y->size() == n) continue;
+            const Lookup l = find(path);
+            if (l.node == nullptr) continue;
+            add(l.line, l.display,
+                "expected " + std::to_string(n) + " values (one per point of " + x_path +
+                    "), found " + std::to_string(y->size()));
+            bad(path);
+        }
+    }
+
+    // --- Groups ------------------------------------------------------------
+
+    void read_titles(Titles& t) {
+        t.atmosphere = text("titles.atmosphere");
+        t.time_title = text("titles.time_title");
+        t.area_title = text("titles.area_title");
+        t.header = text("titles.header");
+        t.condition = text("titles.condition");
+    }
+
+    void read_model(CaseRun& run) {
+        EquationSet set = EquationSet::manual;
+        const Lookup l = find("model.equations");
+        if (l.node != nullptr) {
+            const auto* s = l.node->as_string();
+            if (s && s->get() == "1973") {
+                set = EquationSet::listing_1973;
+            } else if (!s || s->get() != "manual") {
+                add(l.line, l.display,
+                    "expected \"1973\" (the program as listed) or \"manual\" (the manual's "
+                    "equations), found " +
+                        describe(*l.node));
+            }
+        }
+        run.options = ModelOptions::for_set(set);
+        for (const auto& sw : model_switches()) {
+            std::string key(sw.name);
+            std::replace(key.begin(), key.end(), '-', '_');
+            if (const auto value = flag("model." + key)) {
+                run.options.*(sw.member) = *value;
+                run.switches.emplace_back(std::string(sw.name), *value);
+            }
+        }
+    }
+
+    void read_aero(AeroTables& a, const std::string& body) {
+        const std::string mach_key = body + ".aero.mach";
+        const std::string alpha_key = body + ".aero.alpha";
+        const auto mach = series(mach_key);
+        const auto alpha = series(alpha_key);
+        const bool shape = !is_bad(mach_key) && !is_bad(alpha_key);
+        const auto table = [&](const char* name) {
+            const std::string path = body + ".aero." + name;
+            Table2D t{mach, alpha, grid(path, mach.size(), alpha.size(), shape, mach_key, alpha_key)};
+            if (!shape) bad(path);
+            return t;
+        };
+        a.axial = table("axial");
+        a.normal = table("normal");
+        a.moment = table("moment");
+        a.damping_moment = table("damping_moment");
+    }
+
+    void read_forebody(Forebody& f) {
+        f.mass = quantity("forebody.mass");
+        f.pitch_inertia = quantity("forebody.pitch_inertia");
+        f.reference_area = quantity("forebody.reference_area");
+        f.reference_length = quantity("forebody.reference_length");
+        f.cg_axial = quantity("forebody.cg_offset.axial", 0.0);
+        f.cg_lateral = quantity("forebody.cg_offset.lateral", 0.0);
+        read_aero(f.aero, "forebody");
+    }
+
+    void read_decelerator(Decelerator& d) {
+        d.mass = quantity("decelerator.mass");
+        d.reference_length = quantity("decelerator.reference_length");
+        auto& inf = d.inflation;
+        inf.time = series("decelerator.inflation.time");
+        inf.area = series("decelerator.inflation.area");
+        inf.added_mass = series("decelerator.inflation.added_mass");
+        inf.pitch_inertia = series("decelerator.inflation.pitch_inertia");
+        same_length("decelerator.inflation", "time", inf.time.size(),
+                    {{"area", &inf.area},
+                     {"added_mass", &inf.added_mass},
+                     {"pitch_inertia", &inf.pitch_inertia}});
+        read_aero(d.aero, "decelerator");
+        d.pitch_inertia_input = quantity("decelerator.deck_only.pitch_inertia", 0.0);
+        d.confluence_offset_input = quantity("decelerator.deck_only.confluence_offset", 0.0);
+        d.inflation_duration = quantity("decelerator.deck_only.inflation_duration", 0.0);
+        d.inflation_start = quantity("decelerator.deck_only.inflation_start", 0.0);
+    }
+
+    void read_riser(Riser& r) {
+        r.length = quantity("riser.length");
+        r.damping = quantity("riser.damping", 0.0);
+        auto& k = r.spring_constant;
+        k.x = series("riser.spring_constant.tension");
+        k.y = series("riser.spring_constant.stiffness");
+        same_length("riser.spring_constant", "tension", k.x.size(), {{"stiffness", &k.y}});
+    }
+
+    void read_bridle(Bridle& b) {
+        b.leg1_length = quantity("bridle.leg1_length");
+        b.leg2_length = quantity("bridle.leg2_length");
+        b.attach1_axial = quantity("bridle.attach1.axial");
+        b.attach1_lateral = quantity("bridle.attach1.lateral");
+        b.attach2_axial = quantity("bridle.attach2.axial");
+        b.attach2_lateral = quantity("bridle.attach2.lateral");
+        b.leg1_stiffness = quantity("bridle.leg1_stiffness");
+        b.leg2_stiffness = quantity("bridle.leg2_stiffness");
+    }
+
+    void read_suspension(SuspensionLines& s) {
+        s.line1_length = quantity("suspension_lines.line1_length");
+        s.line2_length = quantity("suspension_lines.line2_length");
+        s.skirt_span = quantity("suspension_lines.skirt_span");
+    }
+
+    void read_gust(Table1D& g) {
+        // No gust table: still air (one point, 0 m/s).
+        const bool given = present("gust.time") | present("gust.velocity");
+        g.x = series("gust.time", given);
+        g.y = series("gust.velocity", given);
+        if (!given) {
+            g = {{0.0}, {0.0}};
+            return;
+        }
+        same_length("gust", "time", g.x.size(), {{"velocity", &g.y}});
+    }
+
+    void read_reaction_control(ReactionControl& r) {
+        r.max_torque = quantity("reaction_control.max_torque", 0.0);
+        r.rate_on = quantity("reaction_control.rate_on", 0.0);
+        r.rate_off = quantity("reaction_control.rate_off", 0.0);
+        r.valve_close_time = quantity("reaction_control.valve_close_time", 0.0);
+    }
+
+    void read_initial(InitialConditions& in) {
+        in.range = quantity("initial.range", 0.0);
+        in.altitude = quantity("initial.altitude");
+        in.pitch = quantity("initial.pitch");
+        in.pitch_rate = quantity("initial.pitch_rate", 0.0);
+        in.speed = quantity("initial.speed");
+        in.flight_path = quantity("initial.flight_path");
+        in.decel_pitch = quantity("initial.decelerator.pitch");
+        in.decel_flight_path = quantity("initial.decelerator.flight_path");
+        in.decel_speed = quantity("initial.decelerator.speed");
+        in.decel_pitch_rate = quantity("initial.decelerator.pitch_rate", 0.0);
+    }
+
+    void read_run_control(RunControl& r) {
+        r.start_time = quantity("run.start_time", 0.0);
+        r.step1 = quantity("run.step");
+        r.step2 = quantity("run.step_after_switch", r.step1);
+        r.print_every1 = count("run.print_every", 1);
+        r.print_every2 = count("run.print_every_after_switch", r.print_every1);
+        r.end_time = quantity("run.end_time");
+        r.step_switch_time = quantity("run.step_switch_time", r.end_time);
+        r.end_altitude = quantity("run.end_altitude", 0.0);
+        if (is_bad("run.step")) bad("run.step_after_switch");
+        if (is_bad("run.print_every")) bad("run.print_every_after_switch");
+        if (is_bad("run.end_time")) bad("run.step_switch_time");
+    }
+
+    // --- validate_case(), in key paths --------------------------------------
+
+    struct Reference {
+        std::string path;  // logical key path, without indices
+        std::string display;
+        int line = 0;
+    };
+
+    // "SSPI(3)" -> decelerator.inflation.area[3] at the element's line.
+    Reference reference(std::string_view name) {
+        std::vector<std::size_t> index;
+        std::string_view base = name;
+        if (const auto open = name.find('('); open != std::string_view::npos) {
+            base = name.substr(0, open);
+            std::string_view rest = name.substr(open + 1);
+            while (!rest.empty() && rest.front() != ')') {
+                std::size_t v = 0;
+                const auto r = std::from_chars(rest.data(), rest.data() + rest.size(), v);
+                index.push_back(v);
+                rest.remove_prefix(static_cast<std::size_t>(r.ptr - rest.data()));
+                if (!rest.empty() && rest.front() == ',') rest.remove_prefix(1);
+                if (r.ec != std::errc()) break;
+            }
+        }
+        const CaseKey* key = case_key_of(base);
+        if (key == nullptr) return {std::string(name), std::string(name), 0};
+        const Lookup l = find(key->path);
+        Reference ref{std::string(key->path), l.display, l.line < 0 ? 0 : l.line};
+        const toml::node* n = l.node;
+        for (const std::size_t i : index) {
+            ref.display += "[" + std::to_string(i) + "]";
+            const auto* a = n ? n->as_array() : nullptr;
+            n = a && i >= 1 && i <= a->size() ? a->get(i - 1) : nullptr;
+            if (n) ref.line = line_of(*n);
+        }
+        return ref;
+    }
+
+    void validate(const Case& c) {
+        for (const InputProblem& p : validate_case(c)) {
+            std::vector<Reference> refs;
+            std::size_t start = 0;
+            int depth = 0;
+            for (std::size_t i = 0; i <= p.field.size(); ++i) {
+                if (i < p.field.size() && p.field[i] == '(') ++depth;
+                if (i < p.field.size() && p.field[i] == ')') --depth;
+                if (i == p.field.size() || (p.field[i] == ',' && depth == 0)) {
+                    refs.push_back(reference(std::string_view(p.field).substr(start, i - start)));
+                    start = i + 1;
+                }
+            }
+            // A value already refused is not checked again.
+            if (std::any_of(refs.begin(), refs.end(),
+                            [&](const Reference& r) { return is_bad(r.path); }))
+                continue;
+            std::string field;
+            for (const auto& r : refs) field += (field.empty() ? "" : ", ") + r.display;
+            add(refs.front().line, field, p.message);
+        }
+    }
+
+    std::vector<Layer> layers_;
+    KnownKeys& known_;
+    const std::string& file_;
+    int run_number_;
+    std::set<std::string> bad_;
+    std::set<std::string> reported_tables_;
+};
+
+class FileReader {
+  public:
+    FileReader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
+
+    CaseFile read() {
+        CaseFile out;
+        out.file = file_;
+        known_.add("runs");
+        read_outputs(out.outputs);
+
+        // The runs and their problems; a problem of the top level is found in
+        // every run that reads it.
+        std::vector<std::vector<Found>> found;
+        std::vector<Layer> overlays;
+        const Layer top{&root_, "", 0};
+        bool multi = false;
+        if (const toml::node* runs = root_.get("runs")) {
+            multi = true;
+            const auto* array = runs->as_array();
+            if (array == nullptr || array->empty()) {
+                add(line_of(*runs), "runs",
+                    "expected an array of tables ([[runs]] entries, one per run), found " +
+                        (array ? std::string("an empty array") : describe(*runs)));
+            } else {
+                for (std::size_t i = 0; i < array->size(); ++i) {
+                    const toml::node& e = *array->get(i);
+                    const std::string name = "runs[" + std::to_string(i + 1) + "]";
+                    if (!e.is_table()) {
+                        add(line_of(e), name,
+                            "expected a table of the keys this run overrides (a [[runs]] entry), "
+                            "found " +
+                                describe(e));
+                        continue;
+                    }
+                    overlays.push_back({e.as_table(), name + ".", line_of(e)});
+                }
+            }
+        }
+        if (!multi) overlays.push_back(top);
+
+        int number = 0;
+        for (const Layer& overlay : overlays) {
+            std::vector<Layer> layers{overlay};
+            if (multi) layers.push_back(top);
+            RunReader reader(layers, known_, file_, ++number);
+            out.runs.push_back(reader.read());
+            found.push_back(std::move(reader.problems));
+        }
+
+        // Unknown keys.
+        walk(root_, "", "");
+        if (multi) {
+            for (const Layer& overlay : overlays) walk(*overlay.table, "", overlay.prefix);
+        }
+
+        merge(found, multi);
+        if (!problems_.empty()) {
+            std::stable_sort(problems_.begin(), problems_.end(),
+                             [](const auto& a, const auto& b) {
+                                 const int la = a.first > 0 ? a.first : INT_MAX;
+                                 const int lb = b.first > 0 ? b.first : INT_MAX;
+                                 return la < lb;
+                             });
+            std::vector<InputProblem> problems;
+            for (auto& [line, p] : problems_) problems.push_back(std::move(p));
+            throw CaseFileError(std::move(problems));
+        }
+        return out;
+    }
+
+  private:
+    void add(int line, std::string field, std::string message) {
+        problems_.emplace_back(line, InputProblem{file_, line > 0 ? "line " + std::to_string(line)
+                                                                  : std::string(),
+                                                  std::move(field), std::move(message)});
+    }
+
+    void read_outputs(CaseOutputs& o) {
+        const std::filesystem::path dir = std::filesystem::path(file_).parent_path();
+        const auto one = [&](const char* name, std::string& out) {
+            const std::string path = std::string("outputs.") + name;
+            known_.add(path);
+            const toml::node* group = root_.get("outputs");
+            if (group == nullptr) return;
+            const auto* t = group->as_table();
+            if (t == nullptr) {
+                if (std::string_view(name) == "csv") {
+                    add(line_of(*group), "outputs",
+                        "expected a table of keys (an [outputs] section or { ... }), found " +
+                            describe(*group));
+                }
+                return;
+            }
+            const toml::node* n = t->get(name);
+            if (n == nullptr) return;
+            const auto* s = n->as_string();
+            if (s == nullptr || s->get().empty()) {
+                add(line_of(*n), path,
+                    "expected a file name (a path relative to the case file's directory), "
+                    "found " +
+                        (s ? std::string("an empty string") : describe(*n)));
+                return;
+            }
+            const std::filesystem::path p(s->get());
+            out = (p.is_absolute() || dir.empty() ? p : dir / p).lexically_normal().string();
+        };
+        one("csv", o.csv);
+        one("listing", o.listing);
+        one("summary", o.summary);
+        one("plots", o.plots);
+    }
+
+    // Reports the keys of `t` (at logical path `path`) that no run reads.
+    void walk(const toml::table& t, const std::string& path, const std::string& prefix) {
+        for (auto&& [k, node] : t) {
+            const std::string key(k.str());
+            const std::string p = path.empty() ? key : path + "." + key;
+            if (path.empty() && prefix.empty() && key == "runs") continue;
+            if (path.empty() && !prefix.empty() && (key == "runs" || key == "outputs")) {
+                add(static_cast<int>(k.source().begin.line), prefix + key,
+                    "expected a key that a run may override, found \"" + key + "\" (" +
+                        (key == "runs" ? "runs do not nest" : "outputs are shared by every run") +
+                        ": give it at the top level)");
+                continue;
+            }
+            if (key.find('.') == std::string::npos && known_.leaf(p)) continue;
+            if (key.find('.') == std::string::npos && known_.table(p)) {
+                if (const auto* sub = node.as_table()) walk(*sub, p, prefix);
+                continue;
+            }
+            unknown(static_cast<int>(k.source().begin.line), path, key, prefix);
+        }
+    }
+
+    void unknown(int line, const std::string& parent, const std::string& key,
+                 const std::string& prefix) {
+        auto kids = known_.children(parent);
+        if (!prefix.empty() && parent.empty()) {
+            kids.erase(std::remove_if(kids.begin(), kids.end(),
+                                      [](const std::string& k) {
+                                          return k == "runs" || k == "outputs";
+                                      }),
+                       kids.end());
+        }
+        std::string list;
+        for (const auto& k : kids) list += (list.empty() ? "" : ", ") + k;
+        std::string best;
+        std::size_t best_distance = 3;
+        for (const auto& k : kids) {
+            const std::size_t d = edit_distance(key, k);
+            if (d < best_distance && d <= std::max<std::size_t>(1, key.size() / 3)) {
+                best = k;
+                best_distance = d;
+            }
+        }
+        const std::string display = prefix + (parent.empty() ? key : parent + "." + key);
+        add(line, display,
+            "expected " + (parent.empty() ? std::string("a top-level key") : "a key of " + parent) +
+                " (" + list + "), found the unknown key \"" + key + "\"" +
+                (best.empty() ? "" : " (did you mean \"" + best + "\"?)"));
+    }
+
+    // One problem per (line, field, message); in a file with [[runs]], a
+    // problem of the top level found in some runs only says in which.
+    void merge(const std::vector<std::vector<Found>>& found, bool multi) {
+        std::vector<std::pair<Found, std::vector<int>>> merged;
+        for (std::size_t r = 0; r < found.size(); ++r) {
+            for (const Found& f : found[r]) {
+                auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& m) {
+                    return m.first.line == f.line && m.first.field == f.field &&
+                           m.first.message == f.message;
+                });
+                if (it == merged.end()) {
+                    merged.push_back({f, {static_cast<int>(r) + 1}});
+                } else if (it->second.back() != static_cast<int>(r) + 1) {
+                    it->second.push_back(static_cast<int>(r) + 1);
+                }
+            }
+        }
+        for (auto& [f, runs] : merged) {
+            std::string message = f.message;
+            if (multi && !f.field.starts_with("runs[") && runs.size() < found.size()) {
+                message += runs.size() == 1 ? " (in run " : " (in runs ";
+                for (std::size_t i = 0; i < runs.size(); ++i)
+                    message += (i ? ", " : "") + std::to_string(runs[i]);
+                message += ")";
+            }
+            add(f.line, f.field, message);
+        }
+    }
+
+    const toml::table& root_;
+    std::string file_;
+    KnownKeys known_;
+    std::vector<std::pair<int, InputProblem>> problems_;
+};
+
+}  // namespace
+
+std::string format_case_problem(const InputProblem& p) {
+    std::string s = p.file;
+    if (!p.location.empty()) s += ":" + p.location;
+    if (!p.field.empty()) s += ": " + p.field;
+    return s + ": " + p.message;
+}
+
+CaseFileError::CaseFileError(std::vector<InputProblem> problems) : InputError(problems) {
+    for (const auto& p : this->problems()) {
+        if (!text_.empty()) text_ += '\n';
+        text_ += format_case_problem(p);
+    }
+}
+
+CaseFile parse_case_toml(std::string_view text, const std::string& file_name) {
+    toml::table root;
+    try {
+        root = toml::parse(text, std::string_view(file_name));
+    } catch (const toml::parse_error& e) {
+        const auto& at = e.source().begin;
+        throw CaseFileError({InputProblem{
+            file_name, at.line > 0 ? "line " + std::to_string(at.line) : std::string(), {},
+            "expected valid TOML, found a syntax error at column " + std::to_string(at.column) +
+                ": " + std::string(e.description())}});
+    }
+    return FileReader(root, file_name).read();
+}
+
+CaseFile read_case_file(const std::string& path) {
+    const auto refuse = [&](const std::string& found) {
+        throw CaseFileError(
+            {InputProblem{path, {}, {}, "expected a readable case file, found " + found}});
+    };
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) refuse("a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) refuse(std::string("that it cannot be opened (") + std::strerror(errno) + ")");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) refuse("that it cannot be read");
+    return parse_case_toml(text.str(), path);
+}
+
+}  // namespace paraload

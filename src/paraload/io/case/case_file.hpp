@@ -1,0 +1,74 @@
+// TOML case files: everything a 1973 card deck describes, with named, grouped
+// keys, SI by default and values that may carry their unit ("50 ft").
+// docs/case-format.md describes every key; examples/*.toml are cases.
+//
+// A file is one case, or, with an array of `[[runs]]` tables, several: each
+// `[[runs]]` entry is one run whose keys override the top-level ones (the
+// top level is then shared by the runs and is not a run itself), as a deck's
+// later runs reuse its tables.
+//
+// The reader refuses a file before anything runs: a TOML syntax error stops
+// it at once; otherwise every problem is collected (unknown keys, missing
+// required keys, wrong types, unknown units or units of the wrong dimension,
+// table shapes, then validate_case() of every run) and all are thrown
+// together in one CaseFileError. Each problem names the file, `line N`, the
+// key path (`decelerator.inflation.area[3]`, `runs[2].initial.altitude`;
+// array elements and runs counted from 1) and what was expected and found.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "paraload/case.hpp"
+#include "paraload/io/input_error.hpp"
+#include "paraload/model_options.hpp"
+
+namespace paraload {
+
+// Output files a case asks for, resolved against the case file's directory
+// (absolute paths kept); empty = not requested.
+struct CaseOutputs {
+    std::string csv, listing, summary, plots;
+};
+
+struct CaseRun {
+    Case input;
+    // model.equations' set (default "manual"), then the switches set in the file.
+    ModelOptions options;
+    // The switches the file sets, by their model_switches() name
+    // ("elastic-suspension"), in model_switches() order: to re-apply them over
+    // another equation set (for_set(), then set_switch() for each).
+    std::vector<std::pair<std::string, bool>> switches;
+};
+
+struct CaseFile {
+    std::string file;
+    std::vector<CaseRun> runs;  // at least one
+    CaseOutputs outputs;
+};
+
+// Reads and parses a case file; `path` as given names the file in messages
+// and locates the outputs. Throws CaseFileError (an InputError), also when
+// the file cannot be read.
+CaseFile read_case_file(const std::string& path);
+
+// Parses the text of a case file named `file_name`. Throws CaseFileError.
+CaseFile parse_case_toml(std::string_view text, const std::string& file_name);
+
+// `FILE:line N: key.path: expected ..., found ...` (the location and the key
+// path left out when empty).
+std::string format_case_problem(const InputProblem& p);
+
+// An InputError whose what() is one format_case_problem() line per problem.
+class CaseFileError : public InputError {
+  public:
+    explicit CaseFileError(std::vector<InputProblem> problems);
+    const char* what() const noexcept override { return text_.c_str(); }
+
+  private:
+    std::string text_;
+};
+
+}  // namespace paraload
