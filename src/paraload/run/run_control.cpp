@@ -155,18 +155,6 @@ class Sequence {
             evaluate(m_, t, s, rcs_, e);
     }
 
-    // An observation that leaves SUBR's memory and the state untouched
-    // (for observers of every step; the listing's own calls are observe()).
-    void peek(double t, const State& s, Evaluation& e) const {
-        if (listing_) {
-            State copy = s;
-            CallMemory memory = memory_;
-            evaluate_listing_call(m_, t, copy, memory, e);
-        } else {
-            evaluate(m_, t, s, rcs_, e);
-        }
-    }
-
     // The reaction control's phase, once per step (pure sequence only).
     void begin_step(double t, const State& s) {
         if (listing_ || !m_.options.reaction_control) return;
@@ -174,7 +162,7 @@ class Sequence {
                                        false);
     }
 
-    // One step; `check(t, evaluation, at_step_start)` sees every
+    // One step; `check(t, state, evaluation, at_step_start)` sees every
     // evaluation (the first of a step is at the accepted state).
     template <typename Check>
     void step(double& t, double dt, State& s, Check&& check) {
@@ -183,7 +171,7 @@ class Sequence {
             legacy_rk4_1973_step(s, t, dt, [&](State& st, double ts) -> Acceleration {
                 ++evaluations_;
                 evaluate_listing_call(m_, ts, st, memory_, scratch_);
-                check(ts, scratch_, stage++ == 0);
+                check(ts, st, scratch_, stage++ == 0);
                 return scratch_.acceleration;
             });
             return;
@@ -193,7 +181,7 @@ class Sequence {
             ++evaluations_;
             const State st = unpack(xv);
             evaluate(m_, ts, st, rcs_, scratch_);
-            check(ts, scratch_, stage++ == 0);
+            check(ts, st, scratch_, stage++ == 0);
             dxdt = derivative(st, scratch_.acceleration);
         };
         stepper_.do_step(system, x, t, dt);
@@ -240,10 +228,16 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer)
     const char* fault_code = "";
     double fault_time = 0;
 
-    auto check = [&](double ts, const Evaluation& ev, bool at_accepted_state) {
-        if (at_accepted_state && ev.tether.tension > result.peak_tension) {
-            result.peak_tension = ev.tether.tension;
-            result.peak_tension_time = ts;
+    // Every evaluation is checked; those at an accepted state (the first of
+    // each step, and the final block) also feed the peaks and the observer,
+    // so that costs no extra evaluation.
+    auto check = [&](double ts, const State& st, const Evaluation& ev, bool at_accepted_state) {
+        if (at_accepted_state) {
+            if (ev.tether.tension > result.peak_tension) {
+                result.peak_tension = ev.tether.tension;
+                result.peak_tension_time = ts;
+            }
+            if (observer && observer->on_step) observer->on_step(ts, st, ev);
         }
         diag.check(ts, ev);
         if (faulted) return;
@@ -259,9 +253,9 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer)
         if (faulted) fault_time = ts;
     };
 
-    auto observe = [&](double ts) {
+    auto observe = [&](double ts, bool final) {
         seq.observe(ts, s, e);
-        check(ts, e, true);
+        check(ts, s, e, final);
         result.blocks.push_back(build_print_record(m, ts, s, e));
     };
 
@@ -273,18 +267,14 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer)
             since_print = 0;
             print = true;
         }
-        if (print) observe(t);
+        if (print) observe(t, false);
         first = false;
-        if (!faulted && observer && observer->on_step) {
-            if (!print) seq.peek(t, s, e);
-            observer->on_step(t, s, e);
-        }
         if (faulted) break;
         if (ending) {
             result.end_reason =
                 s.forebody.z < rc.end_altitude ? EndReason::end_altitude : EndReason::end_time;
             result.final_block = static_cast<int>(result.blocks.size());
-            observe(t);
+            observe(t, true);
             break;
         }
         last_good = s;

@@ -21,8 +21,9 @@
 namespace paraload {
 
 struct StepObserver {
-    // Called after every accepted step (and at the start) with the time,
-    // the state and that state's evaluation; for peaks over every step.
+    // Called at every accepted state (the start of each step, and the end of
+    // the run) with the time, the state and the evaluation the step itself
+    // made there (no extra evaluation): for peaks over every step.
     std::function<void(double t, const State&, const Evaluation&)> on_step;
 };
 
