@@ -103,7 +103,7 @@ TEST(TetherSolver, NonConvergenceIsFlaggedWhenPassesRunOut) {
     // pass) more than the 1e-12 rad tolerance: flagged.
     Sample s = sample_first_call();
     TetherMemory memory = s.model.reference;
-    const IterationPolicy one_pass{1e-12, false, 0.0, 1, false};
+    const IterationPolicy one_pass{IterationPolicy::Kind::listing_1973, 1e-12, 0.0, 1};
     const TetherSolution t =
         solve_tether(s.model.tether, s.state, attitudes_of(s.state), memory, one_pass, nullptr);
     EXPECT_EQ(t.passes, 1);

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "paraload/math/interpolation.hpp"
+#include "paraload/tether/anderson_acceleration.hpp"
 #include "paraload/tether/spring_law.hpp"
 
 namespace paraload {
@@ -31,76 +32,65 @@ BridleConfiguration listing_choice(const TetherMemory& m, double phi) {
     return BridleConfiguration::both_legs;
 }
 
-// The pull's angle from the two-leg confluence point, wrapped about the
-// centre of the sector in which both legs are taut. The boundaries of the
-// three configurations are rays through that point (a leg's line), so this
-// choice agrees with the geometry on either side of them.
-double two_leg_pull_angle(const TetherParams& p, const State& s, const Attitudes& att,
-                          const TetherMemory& m, const RiserKinematics& current) {
-    double phi = current.PHI;
-    if (m.configuration != BridleConfiguration::both_legs) {
-        RiserEnds two_leg = m.ends;
-        two_leg.ABAR = m.bridle.A0BAR;
-        two_leg.BBAR = m.bridle.B0BAR;
-        two_leg.LAM = m.bridle.NU;
-        phi = riser_kinematics(s, att, two_leg, p.k, p.listing_angles).PHI;
-    }
-    const double centre = 0.5 * (m.bridle.SIG2 - m.bridle.SIG1);
-    return centre + std::remainder(phi - centre, 2 * p.k.pi);
-}
-
-BridleConfiguration geometric_choice(const TetherMemory& m, double phi_two_leg) {
-    if (phi_two_leg < -m.bridle.SIG1) return BridleConfiguration::at_attach_point1;
-    if (phi_two_leg > m.bridle.SIG2) return BridleConfiguration::at_attach_point2;
-    return BridleConfiguration::both_legs;
-}
-
-// One pass of the iteration: put the riser on the chosen configuration, move
-// the confluence point under `tension` pulling at `phi`, and set K and LT0
-// to match. Returns the line stiffness KS used.
-double bridle_pass(const TetherParams& p, TetherMemory& m, BridleConfiguration choice,
-                   double tension, double phi, bool& out_of_table) {
-    const Lookup1D ks = lookup(p.line_stiffness, tension);
-    out_of_table = out_of_table || ks.out_of_range;
+// Puts the riser on a configuration: its end on the forebody, LAM, LT0, K
+// and the sector limits the listing prints as PHI1, PHI2 (the sigmas with
+// both legs taut, the eta of the slack side otherwise).
+void apply_configuration(const TetherParams& p, TetherMemory& m, BridleConfiguration choice,
+                         double ks, double kphi) {
     const Bridle& b = p.bridle;
-    const double kh1 = p.rigid_legs ? std::numeric_limits<double>::infinity() : b.leg1_stiffness;
-    const double kh2 = p.rigid_legs ? std::numeric_limits<double>::infinity() : b.leg2_stiffness;
+    const double inf = std::numeric_limits<double>::infinity();
     m.configuration = choice;
     if (choice == BridleConfiguration::at_attach_point1) {
         m.ends.ABAR = b.attach1_axial;
         m.ends.BBAR = b.attach1_lateral;
         m.unstretched_length = p.riser_length + b.leg1_length;
-        m.stiffness = system_stiffness(ks.value, kh1);
+        m.stiffness = system_stiffness(ks, p.rigid_legs ? inf : b.leg1_stiffness);
         m.sector1 = m.bridle.ETA1;
         m.ends.LAM = m.bridle.LAM1;
-        return ks.value;
-    }
-    if (choice == BridleConfiguration::at_attach_point2) {
+    } else if (choice == BridleConfiguration::at_attach_point2) {
         m.ends.ABAR = b.attach2_axial;
         m.ends.BBAR = b.attach2_lateral;
         m.unstretched_length = p.riser_length + b.leg2_length;
-        m.stiffness = system_stiffness(ks.value, kh2);
+        m.stiffness = system_stiffness(ks, p.rigid_legs ? inf : b.leg2_stiffness);
         m.sector2 = m.bridle.ETA2;
         m.ends.LAM = m.bridle.LAM2;
         if (m.ends.LAM > p.k.pi) m.ends.LAM = m.bridle.LAM2 - p.k.two_pi_bridle;
-        return ks.value;
+    } else {
+        m.ends.ABAR = m.bridle.A0BAR;
+        m.ends.BBAR = m.bridle.B0BAR;
+        m.sector1 = m.bridle.SIG1;
+        m.sector2 = m.bridle.SIG2;
+        m.stiffness = system_stiffness(ks, kphi);
+        m.unstretched_length = p.riser_length;
+        m.ends.LAM = m.bridle.NU;
     }
-    double kphi = std::numeric_limits<double>::infinity();
-    if (!p.rigid_legs) {
-        const LegStretch d = leg_stretch(tension, phi, m.bridle.SIG1, m.bridle.SIG2, kh1, kh2);
+}
+
+// K_phi of eq. 135 for the bridle in memory (infinite for rigid legs).
+double bridle_pull_off_stiffness(const TetherParams& p, const TetherMemory& m, double phi) {
+    if (p.rigid_legs) return std::numeric_limits<double>::infinity();
+    const BridleStiffness st =
+        p.stiffness_follows_stretch
+            ? bridle_stiffness(m.bridle.SIG1, m.bridle.SIG2, p.bridle.leg1_stiffness,
+                               p.bridle.leg2_stiffness)
+            : p.unstretched_stiffness;
+    return pull_off_stiffness(st, phi);
+}
+
+// One pass of the listing's iteration: put the riser on the chosen
+// configuration, move the confluence point under `tension` pulling at
+// `phi`, and set K and LT0 to match. Returns the line stiffness KS used.
+double bridle_pass(const TetherParams& p, TetherMemory& m, BridleConfiguration choice,
+                   double tension, double phi, bool& out_of_table) {
+    const Lookup1D ks = lookup(p.line_stiffness, tension);
+    out_of_table = out_of_table || ks.out_of_range;
+    if (choice == BridleConfiguration::both_legs && !p.rigid_legs) {
+        const Bridle& b = p.bridle;
+        const LegStretch d = leg_stretch(tension, phi, m.bridle.SIG1, m.bridle.SIG2,
+                                         b.leg1_stiffness, b.leg2_stiffness);
         m.bridle = bridle_geometry(b.leg1_length + d.leg1, b.leg2_length + d.leg2, b, p.k);
-        const BridleStiffness st = p.stiffness_follows_stretch
-                                       ? bridle_stiffness(m.bridle.SIG1, m.bridle.SIG2, kh1, kh2)
-                                       : p.unstretched_stiffness;
-        kphi = pull_off_stiffness(st, phi);
     }
-    m.ends.ABAR = m.bridle.A0BAR;
-    m.ends.BBAR = m.bridle.B0BAR;
-    m.sector1 = m.bridle.SIG1;
-    m.sector2 = m.bridle.SIG2;
-    m.stiffness = system_stiffness(ks.value, kphi);
-    m.unstretched_length = p.riser_length;
-    m.ends.LAM = m.bridle.NU;
+    apply_configuration(p, m, choice, ks.value, bridle_pull_off_stiffness(p, m, phi));
     return ks.value;
 }
 
@@ -135,9 +125,25 @@ void move_decelerator(const State& s, const Attitudes& a, const TetherMemory& m,
 
 }  // namespace
 
-TetherSolution solve_tether(const TetherParams& p, const State& s_in, const Attitudes& att,
-                            TetherMemory& m, const IterationPolicy& policy,
-                            BodyState* decelerator) {
+namespace {
+
+TetherSolution solution_from(const TetherMemory& m, const RiserKinematics& r,
+                             const RiserForce& force, TetherSolution out) {
+    out.riser = r;
+    out.ends = m.ends;
+    out.tension = force.tension;
+    out.damping_force = force.damping;
+    out.stiffness = m.stiffness;
+    out.unstretched_length = m.unstretched_length;
+    out.sector1 = m.sector1;
+    out.sector2 = m.sector2;
+    out.configuration = m.configuration;
+    return out;
+}
+
+TetherSolution solve_listing(const TetherParams& p, const State& s_in, const Attitudes& att,
+                             TetherMemory& m, const IterationPolicy& policy,
+                             BodyState* decelerator) {
     State s = s_in;
     TetherSolution out;
     RiserKinematics r = riser_kinematics(s, att, m.ends, p.k, p.listing_angles);
@@ -145,15 +151,8 @@ TetherSolution solve_tether(const TetherParams& p, const State& s_in, const Atti
     RiserForce force{tension, 0.};
     for (int pass = 1;; ++pass) {
         const double phi_before = r.PHI;
-        const double tension_before = tension;
-        double phi = r.PHI;
-        BridleConfiguration choice;
-        if (policy.geometric_configuration) {
-            phi = two_leg_pull_angle(p, s, att, m, r);
-            choice = geometric_choice(m, phi);
-        } else {
-            choice = listing_choice(m, phi);
-        }
+        const double phi = r.PHI;
+        const BridleConfiguration choice = listing_choice(m, phi);
         const double ks = bridle_pass(p, m, choice, tension, phi, out.tension_out_of_table);
         out.line_stiffness = ks;
         if (p.elastic_suspension) {
@@ -171,22 +170,123 @@ TetherSolution solve_tether(const TetherParams& p, const State& s_in, const Atti
             out.converged = false;
             break;
         }
-        const bool phi_settled = std::fabs(r.PHI - phi_before) <= policy.phi_tolerance;
-        const bool tension_settled =
-            !policy.check_tension || std::fabs(tension - tension_before) <=
-                                         policy.tension_tolerance * std::fabs(tension) + 1e-6;
-        if (phi_settled && tension_settled) break;
+        // DABS(PHI-PHIB).GT..0083 (the OCR's PHID is PHIB)
+        if (std::fabs(r.PHI - phi_before) <= policy.phi_tolerance) break;
     }
-    out.riser = r;
-    out.ends = m.ends;
-    out.tension = force.tension;
-    out.damping_force = force.damping;
-    out.stiffness = m.stiffness;
-    out.unstretched_length = m.unstretched_length;
-    out.sector1 = m.sector1;
-    out.sector2 = m.sector2;
-    out.configuration = m.configuration;
+    return solution_from(m, r, force, out);
+}
+
+// The unknowns of the converged solve: the stretch of leg 1, leg 2, and of
+// suspension lines 1, 2 [m].
+using Stretch = Eigen::Matrix<double, 4, 1>;
+
+// The riser tension at riser length r.LT: T = K (LT - LT0) with K from
+// KS(T) (the spring table is against tension), solved by substitution
+// (K depends on T only through KS, weakly); zero while slack.
+double consistent_tension(const TetherParams& p, TetherMemory& m, const RiserKinematics& r,
+                          double kphi, double guess, double& ks, bool& out_of_table) {
+    double t = guess;
+    for (int i = 0; i < 50; ++i) {
+        const Lookup1D k = lookup(p.line_stiffness, t);
+        out_of_table = out_of_table || k.out_of_range;
+        ks = k.value;
+        apply_configuration(p, m, m.configuration, ks, kphi);
+        const double next =
+            r.LT < m.unstretched_length ? 0. : m.stiffness * (r.LT - m.unstretched_length);
+        if (std::fabs(next - t) <= 1e-13 * std::fabs(next) + 1e-9) return next;
+        t = next;
+    }
+    return t;
+}
+
+// One evaluation of the fixed-point map: geometry from the stretch `u`,
+// configuration from the pull's direction, tension, and the stretch that
+// tension produces.
+struct MapResult {
+    Stretch next;
+    RiserKinematics riser;
+    double tension;
+    double ks;
+};
+
+MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
+                      const Stretch& u, double tension_guess, bool& out_of_table) {
+    const Bridle& b = p.bridle;
+    const SuspensionLines& sl = p.suspension;
+    if (!p.rigid_legs)
+        m.bridle = bridle_geometry(b.leg1_length + u[0], b.leg2_length + u[1], b, p.k);
+    if (p.elastic_suspension) {
+        m.suspension =
+            suspension_geometry(sl.line1_length + u[2], sl.line2_length + u[3], sl.skirt_span, p.k);
+        m.ends.APBAR = m.suspension.APBAR;
+        m.ends.BPBAR = m.suspension.BPBAR;
+        m.ends.NUP = m.suspension.NUP;
+    }
+    // The pull from the two-leg confluence point decides the configuration.
+    RiserEnds two_leg = m.ends;
+    two_leg.ABAR = m.bridle.A0BAR;
+    two_leg.BBAR = m.bridle.B0BAR;
+    two_leg.LAM = m.bridle.NU;
+    const RiserKinematics r2 = riser_kinematics(s, att, two_leg, p.k, p.listing_angles);
+    const double centre = 0.5 * (m.bridle.SIG2 - m.bridle.SIG1);
+    const double phi = centre + std::remainder(r2.PHI - centre, 2 * p.k.pi);
+    const BridleConfiguration choice = phi < -m.bridle.SIG1  ? BridleConfiguration::at_attach_point1
+                                       : phi > m.bridle.SIG2 ? BridleConfiguration::at_attach_point2
+                                                             : BridleConfiguration::both_legs;
+    const double kphi = bridle_pull_off_stiffness(p, m, phi);
+    apply_configuration(p, m, choice, p.line_stiffness.y.front(), kphi);
+    MapResult out{Stretch::Zero(),
+                  choice == BridleConfiguration::both_legs
+                      ? r2
+                      : riser_kinematics(s, att, m.ends, p.k, p.listing_angles),
+                  0., 0.};
+    out.tension = consistent_tension(p, m, out.riser, kphi, tension_guess, out.ks, out_of_table);
+    if (choice == BridleConfiguration::both_legs && !p.rigid_legs) {
+        const LegStretch d = leg_stretch(out.tension, phi, m.bridle.SIG1, m.bridle.SIG2,
+                                         b.leg1_stiffness, b.leg2_stiffness);
+        out.next[0] = d.leg1;
+        out.next[1] = d.leg2;
+    }
+    if (p.elastic_suspension) {
+        const LineStretch d = line_stretch(out.tension, out.ks, out.riser.MU, m.suspension);
+        out.next[2] = d.line1;
+        out.next[3] = d.line2;
+    }
     return out;
+}
+
+TetherSolution solve_converged(const TetherParams& p, const State& s, const Attitudes& att,
+                               TetherMemory& m, const IterationPolicy& policy) {
+    TetherSolution out;
+    AndersonAcceleration<4> anderson;
+    Stretch u = Stretch::Zero();
+    double tension = 0.;
+    MapResult g{};
+    for (int pass = 1;; ++pass) {
+        g = stretch_map(p, s, att, m, u, tension, out.tension_out_of_table);
+        tension = g.tension;
+        out.passes = pass;
+        out.line_stiffness = g.ks;
+        if ((g.next - u).lpNorm<Eigen::Infinity>() <= policy.stretch_tolerance) break;
+        if (pass >= policy.max_passes) {
+            out.converged = false;
+            break;
+        }
+        u = anderson.next(u, g.next);
+    }
+    const RiserForce force =
+        riser_force(g.riser.LT, m.unstretched_length, g.riser.LTD, m.stiffness, p.damping);
+    return solution_from(m, g.riser, force, out);
+}
+
+}  // namespace
+
+TetherSolution solve_tether(const TetherParams& p, const State& s, const Attitudes& att,
+                            TetherMemory& m, const IterationPolicy& policy,
+                            BodyState* decelerator) {
+    if (policy.kind == IterationPolicy::Kind::converged)
+        return solve_converged(p, s, att, m, policy);
+    return solve_listing(p, s, att, m, policy, decelerator);
 }
 
 }  // namespace paraload

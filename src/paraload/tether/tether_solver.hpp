@@ -9,9 +9,9 @@
 //    place) and stops when phi changes by no more than 0.0083 rad, after at
 //    most 10 passes. In practice one pass: the bridle is stretched with the
 //    tension of the previous call's geometry.
-//  - converged (manual): every call starts from the same unstretched
-//    reference and iterates to a tight tolerance, so the result is a
-//    function of the state alone.
+//  - converged (manual): the same equations solved as a fixed point in
+//    the stretch of the legs (and suspension lines), from the unstretched
+//    reference at every call, to 1e-11 m: a function of the state alone.
 #pragma once
 
 #include "paraload/case.hpp"
@@ -59,20 +59,23 @@ TetherMemory initial_tether_memory(const TetherParams& p, const BridleGeometry& 
                                    const SuspensionGeometry& suspension, double kspkb);
 
 struct IterationPolicy {
-    double phi_tolerance;      // [rad]
-    bool check_tension;        // also require the tension to settle (1973: phi only)
-    double tension_tolerance;  // relative, plus 1e-6 N absolute
+    enum class Kind {
+        // SUBR's loop: one pass at a time from the memory, phi against the
+        // limits of the point in use, until phi settles within
+        // `phi_tolerance` or `max_passes` run out.
+        listing_1973,
+        // A fixed point in the legs' (and lines') stretch, started from the
+        // unstretched bridle and accelerated (Anderson), until the stretch
+        // settles within `stretch_tolerance`; the configuration comes from
+        // the pull's direction at the two-leg confluence point.
+        converged,
+    };
+    Kind kind;
+    double phi_tolerance;      // [rad] (listing)
+    double stretch_tolerance;  // [m] (converged)
     int max_passes;
-    // How a pass chooses the bridle configuration.
-    //  false (1973): phi measured from the point in use (LAM), against the
-    //    limits in use (PHI1, PHI2: the sigmas with both legs taut, the etas
-    //    once a leg is slack), unwrapped.
-    //  true: the pull's direction from the two-leg confluence point against
-    //    the sector (-SIG1, SIG2), wrapped about the sector's centre, so the
-    //    choice is a function of where the riser goes, at any attitude.
-    bool geometric_configuration;
-    static IterationPolicy listing_1973() { return {.0083, false, 0., 10, false}; }
-    static IterationPolicy converged() { return {1e-10, true, 1e-10, 60, true}; }
+    static IterationPolicy listing_1973() { return {Kind::listing_1973, .0083, 0., 10}; }
+    static IterationPolicy converged() { return {Kind::converged, 0., 1e-11, 40}; }
 };
 
 struct TetherSolution {
