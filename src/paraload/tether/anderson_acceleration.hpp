@@ -32,10 +32,30 @@ class AndersonAcceleration {
             f_prev_ = f;
             g_prev_ = gx;
             ++count_;
-            const auto dF = df_.leftCols(cols);
-            const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1> gamma =
-                dF.colPivHouseholderQr().solve(f);
-            if (gamma.allFinite()) return gx - dg_.leftCols(cols) * gamma;
+            if constexpr (N == 2) {
+                // The 2 x 2 normal equations in closed form (Cramer).
+                const double a = df_.col(0).squaredNorm();
+                const double b = cols > 1 ? df_.col(0).dot(df_.col(1)) : 0.;
+                const double d = cols > 1 ? df_.col(1).squaredNorm() : 1.;
+                const double r0 = df_.col(0).dot(f);
+                const double r1 = cols > 1 ? df_.col(1).dot(f) : 0.;
+                const double det = a * d - b * b + 1e-13 * (a + d) * (a + d);
+                if (!(det > 0.)) return gx;
+                const Vector gamma((d * r0 - b * r1) / det, (a * r1 - b * r0) / det);
+                return gx - dg_ * gamma;
+            }
+            // Least squares min |f - dF gamma| by its normal equations, padded
+            // to the fixed size N (unused columns get gamma = 0) so Eigen's
+            // fixed-size LDLT does it without allocating; a relative ridge of
+            // 1e-13 keeps it solvable when two residual differences align.
+            Eigen::Matrix<double, N, N> normal = Eigen::Matrix<double, N, N>::Identity();
+            Vector rhs = Vector::Zero();
+            normal.topLeftCorner(cols, cols) = df_.leftCols(cols).transpose() * df_.leftCols(cols);
+            rhs.head(cols) = df_.leftCols(cols).transpose() * f;
+            const double ridge = 1e-13 * normal.topLeftCorner(cols, cols).trace();
+            for (int c = 0; c < cols; ++c) normal(c, c) += ridge;
+            const Vector gamma = normal.ldlt().solve(rhs);
+            if (gamma.allFinite()) return gx - dg_ * gamma;
             return gx;
         }
         f_prev_ = f;

@@ -37,11 +37,16 @@ BridleGeometry bridle_geometry(double lh1, double lh2, const Bridle& b, const An
 }
 
 BridleStiffness bridle_stiffness(double sig1, double sig2, double kh1, double kh2) {
-    const double ss1s2 = std::sin(sig1 + sig2);
-    const double c2s12 = std::cos(sig2) / ss1s2;
-    const double c1s12 = std::cos(sig1) / ss1s2;
-    const double s2s12 = std::sin(sig2) / ss1s2;
-    const double s1s12 = std::sin(sig1) / ss1s2;
+    return bridle_stiffness(std::sin(sig1), std::cos(sig1), std::sin(sig2), std::cos(sig2),
+                            std::sin(sig1 + sig2), kh1, kh2);
+}
+
+BridleStiffness bridle_stiffness(double sin_sig1, double cos_sig1, double sin_sig2, double cos_sig2,
+                                 double sin_sig12, double kh1, double kh2) {
+    const double c2s12 = cos_sig2 / sin_sig12;
+    const double c1s12 = cos_sig1 / sin_sig12;
+    const double s2s12 = sin_sig2 / sin_sig12;
+    const double s1s12 = sin_sig1 / sin_sig12;
     BridleStiffness s;
     s.transverse = 1. / ((c2s12 * c2s12 / kh1) + (c1s12 * c1s12 / kh2));
     s.longitudinal = 1. / ((s2s12 * s2s12 / kh1) + (s1s12 * s1s12 / kh2));
@@ -49,18 +54,25 @@ BridleStiffness bridle_stiffness(double sig1, double sig2, double kh1, double kh
 }
 
 double pull_off_stiffness(const BridleStiffness& s, double phi) {
-    const double c = std::cos(phi), sn = std::sin(phi);
-    return s.longitudinal * s.transverse / (s.transverse * (c * c) + s.longitudinal * (sn * sn));
+    return pull_off_stiffness(s, std::sin(phi), std::cos(phi));
+}
+
+double pull_off_stiffness(const BridleStiffness& s, double sin_phi, double cos_phi) {
+    return s.longitudinal * s.transverse /
+           (s.transverse * (cos_phi * cos_phi) + s.longitudinal * (sin_phi * sin_phi));
 }
 
 LegStretch leg_stretch(double tension, double phi, double sig1, double sig2, double kh1,
                        double kh2) {
-    const double s12 = std::sin(sig1 + sig2);
     const double sp = std::sin(phi), cp = std::cos(phi);
-    LegStretch d;
-    d.leg1 = (tension / (kh1 * s12)) * (-sp * std::cos(sig2) + cp * std::sin(sig2));
-    d.leg2 = (tension / (kh2 * s12)) * (sp * std::cos(sig1) + cp * std::sin(sig1));
-    return d;
+    return leg_stretch_from_shares(tension, -sp * std::cos(sig2) + cp * std::sin(sig2),
+                                   sp * std::cos(sig1) + cp * std::sin(sig1), std::sin(sig1 + sig2),
+                                   kh1, kh2);
+}
+
+LegStretch leg_stretch_from_shares(double tension, double share1, double share2, double sin_sig12,
+                                   double kh1, double kh2) {
+    return {(tension / (kh1 * sin_sig12)) * share1, (tension / (kh2 * sin_sig12)) * share2};
 }
 
 }  // namespace paraload

@@ -36,9 +36,13 @@ struct BridleStiffness {
     double longitudinal;  // KBL [N/m]
 };
 BridleStiffness bridle_stiffness(double sig1, double sig2, double kh1, double kh2);
+// The same from the sines and cosines of sigma1, sigma2 and their sum.
+BridleStiffness bridle_stiffness(double sin_sig1, double cos_sig1, double sin_sig2, double cos_sig2,
+                                 double sin_sig12, double kh1, double kh2);
 
 // Eq. 135: the bridle's spring constant at pull-off angle phi.
 double pull_off_stiffness(const BridleStiffness& s, double phi);
+double pull_off_stiffness(const BridleStiffness& s, double sin_phi, double cos_phi);
 
 // Eqs. 115-118: the stretch of each leg under riser tension `tension`
 // pulling at angle phi (both legs taut).
@@ -48,5 +52,9 @@ struct LegStretch {
 };
 LegStretch leg_stretch(double tension, double phi, double sig1, double sig2, double kh1,
                        double kh2);
+// The same from each leg's share: sin(sigma2 - phi) for leg 1,
+// sin(sigma1 + phi) for leg 2, over sin(sigma1 + sigma2).
+LegStretch leg_stretch_from_shares(double tension, double share1, double share2, double sin_sig12,
+                                   double kh1, double kh2);
 
 }  // namespace paraload

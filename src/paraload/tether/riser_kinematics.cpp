@@ -4,8 +4,7 @@
 
 namespace paraload {
 
-RiserKinematics riser_kinematics(const State& s, const Attitudes& a, const RiserEnds& e,
-                                 const AngleConstants& k, bool listing_angles) {
+RiserKinematics riser_vector(const State& s, const Attitudes& a, const RiserEnds& e) {
     const BodyState& f = s.forebody;
     const BodyState& d = s.decelerator;
     const double sth = a.sin_pitch, cth = a.cos_pitch;
@@ -19,6 +18,13 @@ RiserKinematics riser_kinematics(const State& s, const Attitudes& a, const Riser
            e.ABAR * f.pitch_rate * cth + e.BBAR * f.pitch_rate * sth;
     r.LT = std::sqrt(r.A * r.A + r.B * r.B);
     r.LTD = (r.A * r.AD + r.B * r.BD) / r.LT;
+    return r;
+}
+
+void riser_angles(RiserKinematics& r, const State& s, const RiserEnds& e, const AngleConstants& k,
+                  bool listing_angles) {
+    const BodyState& f = s.forebody;
+    const BodyState& d = s.decelerator;
     if (listing_angles) {
         r.CHI = std::atan(r.A / r.B);
         if (r.B < 0.) {
@@ -36,6 +42,12 @@ RiserKinematics riser_kinematics(const State& s, const Attitudes& a, const Riser
     r.CHID = (r.B * r.AD - r.A * r.BD) / (r.LT * r.LT);
     r.MUD = -d.pitch_rate - r.CHID;
     r.PHID = -f.pitch_rate - r.CHID;
+}
+
+RiserKinematics riser_kinematics(const State& s, const Attitudes& a, const RiserEnds& e,
+                                 const AngleConstants& k, bool listing_angles) {
+    RiserKinematics r = riser_vector(s, a, e);
+    riser_angles(r, s, e, k, listing_angles);
     return r;
 }
 

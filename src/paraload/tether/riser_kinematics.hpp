@@ -36,6 +36,12 @@ struct RiserKinematics {
 RiserKinematics riser_kinematics(const State& s, const Attitudes& att, const RiserEnds& ends,
                                  const AngleConstants& k, bool listing_angles);
 
+// The parts: the riser's components, length and their rates only (no
+// angles; what the converged bridle solve iterates on), and the angles.
+RiserKinematics riser_vector(const State& s, const Attitudes& att, const RiserEnds& ends);
+void riser_angles(RiserKinematics& r, const State& s, const RiserEnds& ends,
+                  const AngleConstants& k, bool listing_angles);
+
 // Eqs. 29-32.
 struct RiserLever {
     double DADTHE, DBDTHE, DADTHP, DBDTHP;

@@ -5,6 +5,7 @@
 
 #include "paraload/math/interpolation.hpp"
 #include "paraload/tether/anderson_acceleration.hpp"
+#include "paraload/tether/bridle_vector_form.hpp"
 #include "paraload/tether/spring_law.hpp"
 
 namespace paraload {
@@ -201,20 +202,24 @@ double consistent_tension(const TetherParams& p, TetherMemory& m, const RiserKin
 
 // One evaluation of the fixed-point map: geometry from the stretch `u`,
 // configuration from the pull's direction, tension, and the stretch that
-// tension produces.
+// tension produces. In vector form (bridle_vector_form.hpp): no angle is
+// formed inside the iteration.
 struct MapResult {
     Stretch next;
-    RiserKinematics riser;
+    RiserKinematics riser;  // A, B, LT and rates (angles filled at the end)
+    BridleLegs legs;
     double tension;
     double ks;
+    double sin_phi, cos_phi;  // of the pull on the two-leg bridle
 };
 
 MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
                       const Stretch& u, double tension_guess, bool& out_of_table) {
     const Bridle& b = p.bridle;
     const SuspensionLines& sl = p.suspension;
-    if (!p.rigid_legs)
-        m.bridle = bridle_geometry(b.leg1_length + u[0], b.leg2_length + u[1], b, p.k);
+    MapResult out{};
+    out.next = Stretch::Zero();
+    out.legs = bridle_legs(b, b.leg1_length + u[0], b.leg2_length + u[1]);
     if (p.elastic_suspension) {
         m.suspension =
             suspension_geometry(sl.line1_length + u[2], sl.line2_length + u[3], sl.skirt_span, p.k);
@@ -222,32 +227,49 @@ MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& at
         m.ends.BPBAR = m.suspension.BPBAR;
         m.ends.NUP = m.suspension.NUP;
     }
-    // The pull from the two-leg confluence point decides the configuration.
+    // The pull from the two-leg confluence point, in forebody axes, decides
+    // the configuration: inside the cone of the legs both are taut;
+    // otherwise the side of the cone's axis it falls on says which leg is
+    // slack (the boundaries are the legs' lines, shared with the slack
+    // configurations).
     RiserEnds two_leg = m.ends;
-    two_leg.ABAR = m.bridle.A0BAR;
-    two_leg.BBAR = m.bridle.B0BAR;
-    two_leg.LAM = m.bridle.NU;
-    const RiserKinematics r2 = riser_kinematics(s, att, two_leg, p.k, p.listing_angles);
-    const double centre = 0.5 * (m.bridle.SIG2 - m.bridle.SIG1);
-    const double phi = centre + std::remainder(r2.PHI - centre, 2 * p.k.pi);
-    const BridleConfiguration choice = phi < -m.bridle.SIG1  ? BridleConfiguration::at_attach_point1
-                                       : phi > m.bridle.SIG2 ? BridleConfiguration::at_attach_point2
-                                                             : BridleConfiguration::both_legs;
-    const double kphi = bridle_pull_off_stiffness(p, m, phi);
+    two_leg.ABAR = out.legs.confluence.x();
+    two_leg.BBAR = out.legs.confluence.y();
+    const RiserKinematics r2 = riser_vector(s, att, two_leg);
+    const Vector2 pull((r2.A * att.cos_pitch + r2.B * att.sin_pitch) / r2.LT,
+                       (-r2.A * att.sin_pitch + r2.B * att.cos_pitch) / r2.LT);
+    const PullAngles pa = pull_angles(out.legs, pull);
+    out.sin_phi = pa.sin_phi;
+    out.cos_phi = pa.cos_phi;
+    BridleConfiguration choice = BridleConfiguration::both_legs;
+    if (pa.sin_sig1_plus_phi < 0. || pa.sin_sig2_minus_phi < 0.) {
+        const Vector2 axis = (out.legs.leg1 + out.legs.leg2).normalized();
+        choice = cross(axis, pull) < 0. ? BridleConfiguration::at_attach_point1
+                                        : BridleConfiguration::at_attach_point2;
+    }
+    double kphi = std::numeric_limits<double>::infinity();
+    if (!p.rigid_legs) {
+        const BridleStiffness st =
+            p.stiffness_follows_stretch
+                ? bridle_stiffness(pa.sin_sig1, pa.cos_sig1, pa.sin_sig2, pa.cos_sig2, pa.sin_sig12,
+                                   b.leg1_stiffness, b.leg2_stiffness)
+                : p.unstretched_stiffness;
+        kphi = pull_off_stiffness(st, pa.sin_phi, pa.cos_phi);
+    }
+    m.bridle.A0BAR = out.legs.confluence.x();
+    m.bridle.B0BAR = out.legs.confluence.y();
     apply_configuration(p, m, choice, p.line_stiffness.y.front(), kphi);
-    MapResult out{Stretch::Zero(),
-                  choice == BridleConfiguration::both_legs
-                      ? r2
-                      : riser_kinematics(s, att, m.ends, p.k, p.listing_angles),
-                  0., 0.};
+    out.riser = choice == BridleConfiguration::both_legs ? r2 : riser_vector(s, att, m.ends);
     out.tension = consistent_tension(p, m, out.riser, kphi, tension_guess, out.ks, out_of_table);
     if (choice == BridleConfiguration::both_legs && !p.rigid_legs) {
-        const LegStretch d = leg_stretch(out.tension, phi, m.bridle.SIG1, m.bridle.SIG2,
-                                         b.leg1_stiffness, b.leg2_stiffness);
+        const LegStretch d =
+            leg_stretch_from_shares(out.tension, pa.sin_sig2_minus_phi, pa.sin_sig1_plus_phi,
+                                    pa.sin_sig12, b.leg1_stiffness, b.leg2_stiffness);
         out.next[0] = d.leg1;
         out.next[1] = d.leg2;
     }
     if (p.elastic_suspension) {
+        riser_angles(out.riser, s, m.ends, p.k, p.listing_angles);  // mu for the lines
         const LineStretch d = line_stretch(out.tension, out.ks, out.riser.MU, m.suspension);
         out.next[2] = d.line1;
         out.next[3] = d.line2;
@@ -255,10 +277,36 @@ MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& at
     return out;
 }
 
+// The printed angles of the converged bridle (NU, SIG1, SIG2 and, with a
+// leg slack, the listing's sector limit ETA of that side), formed once.
+void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLegs& g) {
+    const Vector2 c = g.confluence.normalized();
+    m.bridle.NU = std::atan2(c.y(), c.x());
+    m.bridle.SIG1 = std::atan2(cross(g.leg1, c), g.leg1.dot(c));
+    m.bridle.SIG2 = std::atan2(cross(c, g.leg2), c.dot(g.leg2));
+    if (m.configuration == BridleConfiguration::both_legs) {
+        m.ends.LAM = m.bridle.NU;
+        m.sector1 = m.bridle.SIG1;
+        m.sector2 = m.bridle.SIG2;
+    } else {
+        // ETA1 = pi - BET1 - EPS1 (eq. 104): from the full geometry, once.
+        const Bridle& b = p.bridle;
+        const double r1 = (g.confluence - Vector2(b.attach1_axial, b.attach1_lateral)).norm();
+        const double r2 = (g.confluence - Vector2(b.attach2_axial, b.attach2_lateral)).norm();
+        const BridleGeometry full = bridle_geometry(r1, r2, b, p.k);
+        m.bridle.ETA1 = full.ETA1;
+        m.bridle.ETA2 = full.ETA2;
+        if (m.configuration == BridleConfiguration::at_attach_point1) m.sector1 = full.ETA1;
+        if (m.configuration == BridleConfiguration::at_attach_point2) m.sector2 = full.ETA2;
+    }
+}
+
+// N = 2 unknowns (the legs) with rigid suspension lines, 4 with elastic.
+template <int N>
 TetherSolution solve_converged(const TetherParams& p, const State& s, const Attitudes& att,
                                TetherMemory& m, const IterationPolicy& policy) {
     TetherSolution out;
-    AndersonAcceleration<4> anderson;
+    AndersonAcceleration<N> anderson;
     Stretch u = Stretch::Zero();
     double tension = 0.;
     MapResult g{};
@@ -267,13 +315,15 @@ TetherSolution solve_converged(const TetherParams& p, const State& s, const Atti
         tension = g.tension;
         out.passes = pass;
         out.line_stiffness = g.ks;
-        if ((g.next - u).lpNorm<Eigen::Infinity>() <= policy.stretch_tolerance) break;
+        if ((g.next - u).template lpNorm<Eigen::Infinity>() <= policy.stretch_tolerance) break;
         if (pass >= policy.max_passes) {
             out.converged = false;
             break;
         }
-        u = anderson.next(u, g.next);
+        u.template head<N>() = anderson.next(u.template head<N>(), g.next.template head<N>());
     }
+    finish_bridle_angles(p, m, g.legs);
+    riser_angles(g.riser, s, m.ends, p.k, p.listing_angles);
     const RiserForce force =
         riser_force(g.riser.LT, m.unstretched_length, g.riser.LTD, m.stiffness, p.damping);
     return solution_from(m, g.riser, force, out);
@@ -285,7 +335,8 @@ TetherSolution solve_tether(const TetherParams& p, const State& s, const Attitud
                             TetherMemory& m, const IterationPolicy& policy,
                             BodyState* decelerator) {
     if (policy.kind == IterationPolicy::Kind::converged)
-        return solve_converged(p, s, att, m, policy);
+        return p.elastic_suspension ? solve_converged<4>(p, s, att, m, policy)
+                                    : solve_converged<2>(p, s, att, m, policy);
     return solve_listing(p, s, att, m, policy, decelerator);
 }
 

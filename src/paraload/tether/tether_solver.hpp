@@ -11,7 +11,8 @@
 //    tension of the previous call's geometry.
 //  - converged (manual): the same equations solved as a fixed point in
 //    the stretch of the legs (and suspension lines), from the unstretched
-//    reference at every call, to 1e-11 m: a function of the state alone.
+//    reference at every call, to 1e-9 m (the tension to ~1e-9 relative): a
+//    function of the state alone.
 #pragma once
 
 #include "paraload/case.hpp"
@@ -75,7 +76,7 @@ struct IterationPolicy {
     double stretch_tolerance;  // [m] (converged)
     int max_passes;
     static IterationPolicy listing_1973() { return {Kind::listing_1973, .0083, 0., 10}; }
-    static IterationPolicy converged() { return {Kind::converged, 0., 1e-11, 40}; }
+    static IterationPolicy converged() { return {Kind::converged, 0., 1e-9, 40}; }
 };
 
 struct TetherSolution {

@@ -1,0 +1,47 @@
+// The two-leg bridle of eqs. 97-122 in vector form, for the converged solve.
+//
+// The confluence point is where a circle of radius LH1 about attach point 1
+// meets one of radius LH2 about attach point 2, on the left of the line
+// from 1 to 2 (Figure 6); the angles the manual works with (sigma1, sigma2,
+// phi) appear only through sines and cosines, which are cross and dot
+// products of unit vectors. Mathematically the same as
+// bridle_geometry.hpp (the tests cross-check them to 1e-12), it takes no
+// trigonometric function, so the fixed point can afford several passes.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "paraload/case.hpp"
+
+namespace paraload {
+
+using Vector2 = Eigen::Vector2d;
+
+inline double cross(const Vector2& a, const Vector2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+struct BridleLegs {
+    Vector2 confluence;  // (A0BAR, B0BAR), eqs. 113-114
+    Vector2 leg1;        // unit vector from attach point 1 to the confluence point
+    Vector2 leg2;        // unit vector from attach point 2 to the confluence point
+    // The pull may lie anywhere from leg1 (phi = -sigma1) to leg2
+    // (phi = sigma2) with both legs taut.
+};
+
+// NaN members when the legs cannot meet.
+BridleLegs bridle_legs(const Bridle& b, double leg1_length, double leg2_length);
+
+// Sines and cosines of the manual's angles for a pull in direction `pull`
+// (unit, forebody axes) on the two-leg bridle `g`.
+struct PullAngles {
+    double sin_phi, cos_phi;    // phi from the ray origin -> confluence point
+    double sin_sig1, cos_sig1;  // sigma1
+    double sin_sig2, cos_sig2;  // sigma2
+    double sin_sig12;           // sin(sigma1 + sigma2)
+    double sin_sig2_minus_phi;  // sin(sigma2 - phi): leg 1's share, eq. 115
+    double sin_sig1_plus_phi;   // sin(sigma1 + phi): leg 2's share, eq. 116
+};
+PullAngles pull_angles(const BridleLegs& g, const Vector2& pull);
+
+}  // namespace paraload
