@@ -45,7 +45,13 @@ target_include_directories(paraload_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json)
 
-add_executable(paraload app/main.cpp)
+# The command line; the sample deck is built in, for `paraload run` alone.
+file(READ ${CMAKE_SOURCE_DIR}/examples/sample.deck PARALOAD_DEFAULT_DECK)
+configure_file(app/default_case.hpp.in ${CMAKE_BINARY_DIR}/generated/default_case.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/sample.deck)
+add_executable(paraload app/main.cpp app/run_command.cpp app/convert_command.cpp
+                        app/plot_command.cpp)
+target_include_directories(paraload PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(paraload PRIVATE paraload_core CLI11::CLI11)
 
 enable_testing()

@@ -1,136 +1,62 @@
-// paraload: the command line. Argument parsing only; everything else is the
-// library.
+// paraload: the command line. Argument parsing only; the subcommands are in
+// this folder, everything else is the library.
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <optional>
-#include <sstream>
 #include <string>
-#include <vector>
 
-#include "paraload/dynamics/model.hpp"
-#include "paraload/io/deck/deck_reader.hpp"
+#include "commands.hpp"
 #include "paraload/io/input_error.hpp"
-#include "paraload/io/output/csv_writer.hpp"
-#include "paraload/io/output/listing_writer.hpp"
+#include "paraload/io/output/plots.hpp"
 #include "paraload/model_options.hpp"
-#include "paraload/run/run_control.hpp"
 
 namespace {
 
-// Exit codes (README, "Exit codes").
-constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 1;
-constexpr int kExitUsage = 2;
-constexpr int kExitNumericalFailure = 3;
-constexpr int kExitInternal = 4;
+using namespace paraload::app;
 
-// An output file written under a temporary name and put in place only when
-// every run succeeded, so a failed run never leaves a file that looks
-// complete: it becomes FILE.partial, and a FILE from an earlier run is removed.
-class OutputFile {
-  public:
-    explicit OutputFile(std::string path) : path_(std::move(path)), temp_(path_ + ".tmp") {
-        out_.open(temp_, std::ios::binary | std::ios::trunc);
-        if (!out_) throw std::runtime_error("cannot write " + path_);
-    }
-    std::ostream& stream() { return out_; }
-    // Returns the name the file ended up with.
-    std::string finish(bool complete) {
-        out_.close();
-        std::error_code ec;
-        if (complete) {
-            std::filesystem::rename(temp_, path_, ec);
-            return path_;
-        }
-        std::filesystem::remove(path_, ec);
-        std::filesystem::rename(temp_, path_ + ".partial", ec);
-        return path_ + ".partial";
-    }
-
-  private:
-    std::string path_, temp_;
-    std::ofstream out_;
-};
-
-struct RunArgs {
-    std::string deck;
-    std::string csv;
-    std::string listing;
-    std::string equations = "1973";
-    std::string rcs;
-    std::vector<std::string> switches;
-};
-
-paraload::ModelOptions options_from(const RunArgs& a) {
-    using paraload::EquationSet;
-    auto o = paraload::ModelOptions::for_set(a.equations == "manual" ? EquationSet::manual
-                                                                     : EquationSet::listing_1973);
-    if (!a.rcs.empty()) o.reaction_control = a.rcs == "on";
-    for (const std::string& s : a.switches) {
-        const auto eq = s.find('=');
-        const std::string name = s.substr(0, eq);
-        const std::string value = eq == std::string::npos ? "" : s.substr(eq + 1);
-        if (value != "on" && value != "off")
-            throw CLI::ValidationError("--switch", "expected NAME=on|off, found '" + s + "'");
-        if (auto err = paraload::set_switch(o, name, value == "on"))
-            throw CLI::ValidationError("--switch", *err);
-    }
-    return o;
+// --switch NAME=on|off, checked before anything is read.
+std::string check_switch(const std::string& s) {
+    const auto eq = s.find('=');
+    const std::string value = eq == std::string::npos ? "" : s.substr(eq + 1);
+    if (value != "on" && value != "off") return "expected NAME=on|off, found '" + s + "'";
+    paraload::ModelOptions o;
+    if (auto err = paraload::set_switch(o, s.substr(0, eq), true)) return *err;
+    return "";
 }
 
-std::string summary_line(const std::string& deck, const paraload::RunResult& r) {
-    using paraload::EndReason;
-    const char* why = r.end_reason == EndReason::end_time       ? "time (T > TTT)"
-                      : r.end_reason == EndReason::end_altitude ? "altitude (Z < HHH)"
-                                                                : "numerical failure";
-    char buf[400];
-    const double t_end = r.blocks.empty() ? 0. : r.blocks.back().time;
-    std::snprintf(buf, sizeof buf,
-                  "%s: run %d: ended by %s at T = %.3f s; peak riser tension %.1f N at T = %.3f "
-                  "s; %ld steps, %ld evaluations",
-                  deck.c_str(), r.run_number, why, t_end, r.peak_tension, r.peak_tension_time,
-                  r.steps, r.rhs_evaluations);
-    return buf;
-}
-
-int run_command(const RunArgs& a) {
-    const paraload::ModelOptions options = options_from(a);
-    // Read and check the whole deck before anything runs or is written.
-    const paraload::Deck deck = paraload::read_deck_file(a.deck);
-
-    std::optional<OutputFile> csv, listing;
-    if (!a.csv.empty()) csv.emplace(a.csv);
-    if (!a.listing.empty()) listing.emplace(a.listing);
-    std::ostream& list_out = listing ? listing->stream() : std::cout;
-    if (csv) paraload::write_csv_header(csv->stream());
-
-    bool failed = false;
-    int run_number = 0;
-    for (const paraload::Case& c : deck.runs) {
-        ++run_number;
-        const paraload::Model model = paraload::build_model(c, options);
-        const paraload::RunResult result = paraload::run_case(model, run_number);
-        paraload::write_listing(list_out, model.input, result);
-        if (csv) paraload::write_csv_rows(csv->stream(), result);
-        std::cerr << summary_line(a.deck, result) << '\n';
-        for (const auto& d : result.diagnostics) {
-            if (d.severity == paraload::Diagnostic::Severity::fatal) {
-                std::cerr << a.deck << ": run " << run_number << ": " << d.message << '\n';
-                failed = true;
-            }
-        }
-        if (failed) break;
-    }
-    for (auto* f : {&csv, &listing}) {
-        if (!*f) continue;
-        const std::string name = (*f)->finish(!failed);
-        if (failed) std::cerr << "incomplete output left in " << name << '\n';
-    }
-    return failed ? kExitNumericalFailure : kExitOk;
+void add_run_options(CLI::App* cmd, RunArgs& run) {
+    cmd->add_option("INPUT", run.input,
+                    "A 1973 card deck (80-column cards, 8F10.0) or a TOML case file (.toml, "
+                    "docs/case-format.md); without it, the built-in sample case")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--csv", run.csv,
+                    "Write one row per printed block: RUN and the listing's 84 quantities "
+                    "(the manual's names and units), at full precision");
+    cmd->add_option("--listing", run.listing,
+                    "Write the 1973-style listing to this file instead of standard output");
+    cmd->add_option("--summary", run.summary,
+                    "Write the run summary (peak loads and their times, slack intervals, how "
+                    "each run ended) as JSON; the summary is also printed on standard error");
+    cmd->add_option("--plots", run.plots,
+                    "Write the manual's Figure 10 pair and the tension history, as SVG and PNG "
+                    "(made with gnuplot), into this folder");
+    cmd->add_option("--equations", run.equations,
+                    "1973: the program as listed, bugs included (the default for card decks); "
+                    "manual: the manual's equations (the default for hand-written case files); "
+                    "see docs/deviations.md")
+        ->check(CLI::IsMember({"1973", "manual"}));
+    cmd->add_option("--rcs", run.rcs,
+                    "Reaction control on or off (default: off under 1973, as listed; on "
+                    "under manual)")
+        ->check(CLI::IsMember({"on", "off"}));
+    std::string switch_help = "Set one model switch, NAME=on|off (repeatable). Switches:";
+    for (const auto& s : paraload::model_switches())
+        switch_help += "\n  " + std::string(s.name) + ": " + std::string(s.description);
+    cmd->add_option("--switch", run.switches, switch_help)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->check(CLI::Validator(check_switch, "NAME=on|off"));
+    cmd->add_flag("--quiet,-q", run.quiet, "Print no summary on standard error");
 }
 
 }  // namespace
@@ -143,30 +69,26 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "paraload 0.1.0");
 
     RunArgs run;
-    CLI::App* cmd = app.add_subcommand(
-        "run", "Run every case of a 1973 card deck; the listing goes to standard output");
-    cmd->add_option("DECK", run.deck, "The 1973 input deck (80-column cards, 8F10.0)")
+    CLI::App* run_cmd = app.add_subcommand(
+        "run", "Run every case of a card deck or case file; the listing goes to standard output");
+    add_run_options(run_cmd, run);
+
+    ConvertArgs convert;
+    CLI::App* convert_cmd =
+        app.add_subcommand("convert", "Turn a 1973 card deck into a TOML case file (every run)");
+    convert_cmd->add_option("DECK", convert.deck, "The 1973 input deck")
         ->required()
         ->check(CLI::ExistingFile);
-    cmd->add_option("--csv", run.csv,
-                    "Write one row per printed block: RUN and the listing's 84 quantities "
-                    "(the manual's names and units), at full precision");
-    cmd->add_option("--listing", run.listing,
-                    "Write the listing to this file instead of standard output");
-    cmd->add_option("--equations", run.equations,
-                    "1973: the program as listed, bugs included (default for decks); "
-                    "manual: the manual's equations (docs/deviations.md)")
-        ->check(CLI::IsMember({"1973", "manual"}));
-    cmd->add_option("--rcs", run.rcs,
-                    "Reaction control on or off (default: off under 1973, as listed; on "
-                    "under manual)")
-        ->check(CLI::IsMember({"on", "off"}));
-    std::string switch_help = "Set one model switch, NAME=on|off (repeatable). Switches:";
-    for (const auto& s : paraload::model_switches())
-        switch_help += "\n  " + std::string(s.name) + ": " + std::string(s.description);
-    cmd->add_option("--switch", run.switches, switch_help)
-        ->allow_extra_args(false)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    convert_cmd->add_option("-o,--output", convert.output,
+                            "The case file to write (default: standard output)");
+
+    PlotArgs plot;
+    CLI::App* plot_cmd =
+        app.add_subcommand("plot", "Draw the figures of an existing run from its CSV (--csv)");
+    plot_cmd->add_option("CSV", plot.csv, "A CSV written by paraload run --csv")
+        ->required()
+        ->check(CLI::ExistingFile);
+    plot_cmd->add_option("-o,--output", plot.output_dir, "The folder for the figures")->required();
 
     try {
         app.parse(argc, argv);
@@ -175,13 +97,15 @@ int main(int argc, char** argv) {
         return code == 0 ? kExitOk : kExitUsage;
     }
     try {
-        return run_command(run);
+        if (*run_cmd) return run_command(run);
+        if (*convert_cmd) return convert_command(convert);
+        return plot_command(plot);
     } catch (const paraload::InputError& e) {
         std::cerr << e.what() << '\n';
         return kExitBadInput;
-    } catch (const CLI::ValidationError& e) {
-        std::cerr << "paraload run: " << e.what() << '\n';
-        return kExitUsage;
+    } catch (const paraload::PlotError& e) {
+        std::cerr << "paraload: " << e.what() << '\n';
+        return kExitInternal;
     } catch (const std::exception& e) {
         std::cerr << "paraload: internal error: " << e.what() << '\n';
         return kExitInternal;

@@ -129,13 +129,62 @@ TEST_F(Cli, TwoRunsAreNumbered) {
 
 TEST_F(Cli, UsageErrors) {
     EXPECT_EQ(run("").status, 2);
-    EXPECT_EQ(run("run").status, 2);
+    EXPECT_EQ(run("run --no-such-option").status, 2);
+    EXPECT_EQ(run("run " + path("missing.deck")).status, 2);
     EXPECT_EQ(run("run " + kData + "sample.deck --equations 1974").status, 2);
     const Outcome o = run("run " + kData + "sample.deck --switch bogus=on");
     EXPECT_EQ(o.status, 2);
     EXPECT_NE(o.err.find("unknown model switch 'bogus'"), std::string::npos) << o.err;
     EXPECT_EQ(run("--help").status, 0);
     EXPECT_EQ(run("run --help").status, 0);
+}
+
+TEST_F(Cli, WithoutInputRunsTheBuiltInSample) {
+    const Outcome o = run("run --csv " + path("s.csv") + " --listing " + path("s.lst"));
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("running the built-in sample case"), std::string::npos) << o.err;
+    // The same bits as the bundled deck itself.
+    const Outcome deck =
+        run("run " + kData + "sample.deck --csv " + path("d.csv") + " --listing " + path("d.lst"));
+    ASSERT_EQ(deck.status, 0);
+    EXPECT_EQ(slurp(path("s.csv")), slurp(path("d.csv")));
+}
+
+TEST_F(Cli, ConvertedDeckRunsToTheSameCsvBitForBit) {
+    ASSERT_EQ(run("convert " + kData + "sample.deck -o " + path("s.toml")).status, 0);
+    ASSERT_EQ(run("run " + path("s.toml") + " --csv " + path("t.csv") + " --quiet").status, 0);
+    ASSERT_EQ(run("run " + kData + "sample.deck --csv " + path("d.csv") + " --quiet").status, 0);
+    const std::string toml = slurp(path("t.csv")), deck = slurp(path("d.csv"));
+    ASSERT_FALSE(deck.empty());
+    EXPECT_EQ(toml, deck);
+}
+
+TEST_F(Cli, SummaryJsonAndPlots) {
+    const Outcome o = run("run " + kData + "sample.deck --listing " + path("s.lst") +
+                          " --summary " + path("s.json") + " --plots " + path("plots"));
+    ASSERT_EQ(o.status, 0) << o.err;
+    const std::string json = slurp(path("s.json"));
+    for (const char* key : {"\"peak_tension_N\"", "\"peak_tension_time_s\"", "\"end_reason\"",
+                            "\"end_time_s\"", "\"steps\"", "\"rhs_evaluations\""})
+        EXPECT_NE(json.find(key), std::string::npos) << key;
+    EXPECT_NE(o.err.find("peak riser tension"), std::string::npos);
+    for (const char* f : {"run1_figure10.png", "run1_figure10.svg", "run1_figure10a.png",
+                          "run1_figure10a.svg", "run1_tension.png", "run1_tension.svg"})
+        EXPECT_GT(fs::file_size(dir_ / "plots" / f), 1000u) << f;
+    // And again from the CSV alone.
+    ASSERT_EQ(run("run " + kData + "sample.deck --quiet --listing " + path("s.lst") + " --csv " +
+                  path("s.csv"))
+                  .status,
+              0);
+    ASSERT_EQ(run("plot " + path("s.csv") + " -o " + path("again")).status, 0);
+    EXPECT_GT(fs::file_size(dir_ / "again" / "run1_tension.png"), 1000u);
+}
+
+TEST_F(Cli, RefusedCaseFileNamesLineAndKey) {
+    std::ofstream(path("bad.toml")) << "[forebody]\nmas = 90482.2\n";
+    const Outcome o = run("run " + path("bad.toml"));
+    EXPECT_EQ(o.status, 1);
+    EXPECT_NE(o.err.find("bad.toml:line 2: forebody.mas:"), std::string::npos) << o.err;
 }
 
 }  // namespace

@@ -25,19 +25,20 @@ struct Spelling {
 
 const std::vector<Spelling>& spellings() {
     static const std::vector<Spelling> s = {
-        {"m", 0},          {"ft", 1},       {"in", 2},          {"s", 3},
-        {"m/s", 4},        {"ft/s", 5},     {"kt", 6},          {"kg", 7},
-        {"lbm", 8},        {"slug", 9},     {"N", 10},          {"lbf", 11},
-        {"N/m", 12},       {"lbf/ft", 13},  {"lbf/in", 14},     {"N*s/m", 15},
-        {"lbf*s/ft", 16},  {"rad", 17},     {"deg", 18},        {"rad/s", 19},
-        {"deg/s", 20},     {"kg*m2", 21},   {"slug*ft2", 22},   {"m2", 23},
-        {"ft2", 24},       {"N*m", 25},     {"lbf*ft", 26},     {"ft*lbf", 26},
-        {"m*N", 25},       {"s*N/m", 15},   {"s*lbf/ft", 16},
+        {"m", 0},         {"ft", 1},        {"in", 2},        {"s", 3},       {"m/s", 4},
+        {"ft/s", 5},      {"kt", 6},        {"kg", 7},        {"lbm", 8},     {"slug", 9},
+        {"N", 10},        {"lbf", 11},      {"N/m", 12},      {"lbf/ft", 13}, {"lbf/in", 14},
+        {"N*s/m", 15},    {"lbf*s/ft", 16}, {"rad", 17},      {"deg", 18},    {"rad/s", 19},
+        {"deg/s", 20},    {"kg*m2", 21},    {"slug*ft2", 22}, {"m2", 23},     {"ft2", 24},
+        {"N*m", 25},      {"lbf*ft", 26},   {"ft*lbf", 26},   {"m*N", 25},    {"s*N/m", 15},
+        {"s*lbf/ft", 16},
     };
     return s;
 }
 
-std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string quoted(std::string_view s) {
+    return "\"" + std::string(s) + "\"";
+}
 
 std::string_view trim(std::string_view s) {
     const auto first = s.find_first_not_of(" \t");
@@ -62,7 +63,7 @@ std::string canonical(std::string_view unit) {
             i += rest.starts_with("\xC2\xB7") ? 1 : 2;
             continue;
         }
-        if (c == '^') continue;  // m^2 -> m2
+        if (c == '^') continue;              // m^2 -> m2
         if (rest.starts_with("\xC2\xB2")) {  // ²
             out += '2';
             ++i;
@@ -113,7 +114,9 @@ std::string example(Dimension d) {
     return {};
 }
 
-std::string expected_text(Dimension d) { return "expected " + expected_quantity(d); }
+std::string expected_text(Dimension d) {
+    return "expected " + expected_quantity(d);
+}
 
 }  // namespace
 
@@ -235,9 +238,10 @@ QuantityResult parse_quantity(std::string_view text, Dimension expected) {
     const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
     const bool no_number = ec == std::errc::invalid_argument || end == number.data();
     if (expected == Dimension::dimensionless) {
-        return {std::nullopt, "expected a number (without quotes: this quantity has no unit), "
-                              "found the string " +
-                                  quoted(text)};
+        return {std::nullopt,
+                "expected a number (without quotes: this quantity has no unit), "
+                "found the string " +
+                    quoted(text)};
     }
     if (no_number) {
         return {std::nullopt, expected_text(expected) + ", found " + quoted(text) +
@@ -247,7 +251,8 @@ QuantityResult parse_quantity(std::string_view text, Dimension expected) {
         return {std::nullopt, expected_text(expected) + ", found " + quoted(text) +
                                   ", whose number is not finite"};
     }
-    const std::string_view unit = trim(number.substr(static_cast<std::size_t>(end - number.data())));
+    const std::string_view unit =
+        trim(number.substr(static_cast<std::size_t>(end - number.data())));
     if (unit.empty()) {
         return {std::nullopt, expected_text(expected) + ", found " + quoted(text) +
                                   " without a unit (write a bare number, without quotes, for " +

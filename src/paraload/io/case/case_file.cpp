@@ -46,18 +46,20 @@ std::string shortest(double v) {
     return std::string(buf, r.ptr);
 }
 
-std::string quoted(std::string_view s) {
+std::string quote_text(std::string_view s) {
     std::string q(s.substr(0, 60));
     if (s.size() > 60) q += "...";
     return "\"" + q + "\"";
 }
 
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+int line_of(const toml::node& n) {
+    return static_cast<int>(n.source().begin.line);
+}
 
 std::string describe(const toml::node& n) {
     switch (n.type()) {
         case toml::node_type::string:
-            return "the string " + quoted(n.as_string()->get());
+            return "the string " + quote_text(n.as_string()->get());
         case toml::node_type::integer:
             return "the integer " + std::to_string(n.as_integer()->get());
         case toml::node_type::floating_point:
@@ -193,29 +195,25 @@ class RunReader {
   private:
     // --- Lookup ------------------------------------------------------------
 
-    Lookup find(std::string_view path, bool hidden = false) {
-        known_.add(path, hidden);
+    Lookup find(std::string_view path) {
+        known_.add(path);
         const auto parts = split(path);
         Lookup missing;
         missing.display = std::string(path);
         std::size_t best_depth = 0;
+        bool placed = false;
         for (const Layer& layer : layers_) {
             const toml::table* t = layer.table;
             std::size_t depth = 0;
-            bool broken = false;
             for (; depth + 1 < parts.size(); ++depth) {
                 const toml::node* n = t->get(parts[depth]);
                 if (n == nullptr) break;
                 if (!n->is_table()) {
                     table_expected(layer.prefix + join(parts, depth + 1), *n);
-                    broken = true;
-                    break;
+                    missing.line = -1;  // reported
+                    return missing;
                 }
                 t = n->as_table();
-            }
-            if (broken) {
-                missing.line = -1;  // reported
-                break;
             }
             if (depth + 1 == parts.size()) {
                 if (const toml::node* n = t->get(parts.back())) {
@@ -224,11 +222,10 @@ class RunReader {
             }
             // Where the missing key belongs: the deepest table on its path.
             const int table_line = depth > 0 ? line_of(*t) : layer.line;
-            if (missing.line == 0 || depth > best_depth) {
-                if (table_line > 0) {
-                    missing.line = table_line;
-                    best_depth = depth;
-                }
+            if (table_line > 0 && (!placed || depth > best_depth)) {
+                missing.line = table_line;
+                best_depth = depth;
+                placed = true;
             }
         }
         return missing;
@@ -316,8 +313,7 @@ class RunReader {
             if (v >= INT_MIN && v <= INT_MAX) return static_cast<int>(v);
         }
         add(l.line, l.display,
-            "expected a whole number of steps (an integer such as 2), found " +
-                describe(*l.node));
+            "expected a whole number of steps (an integer such as 2), found " + describe(*l.node));
         bad(path);
         return 1;
     }
@@ -354,8 +350,10 @@ class RunReader {
                     add(line_of(*u), unit_display,
                         "expected the unit of " + std::string(dimension_name(dim)) + " (" +
                             unit_list(dim) + "), found " + describe(*u) +
-                            (s && unit ? ", which is " + std::string(dimension_name(unit->dimension))
-                                       : s ? ", an unknown unit" : ""));
+                            (s && unit
+                                 ? ", which is " + std::string(dimension_name(unit->dimension))
+                             : s ? ", an unknown unit"
+                                 : ""));
                     bad(path);
                     return {};
                 }
@@ -385,7 +383,8 @@ class RunReader {
                     "expected a number in " + std::string(unit->name) + " (the unit given by " +
                         unit_display + "), found " + describe(e));
             } else {
-                add(line_of(e), at, "expected " + expected_quantity(dim) + ", found " + describe(e));
+                add(line_of(e), at,
+                    "expected " + expected_quantity(dim) + ", found " + describe(e));
             }
         }
         if (!ok) bad(path);
@@ -511,7 +510,8 @@ class RunReader {
         const bool shape = !is_bad(mach_key) && !is_bad(alpha_key);
         const auto table = [&](const char* name) {
             const std::string path = body + ".aero." + name;
-            Table2D t{mach, alpha, grid(path, mach.size(), alpha.size(), shape, mach_key, alpha_key)};
+            Table2D t{mach, alpha,
+                      grid(path, mach.size(), alpha.size(), shape, mach_key, alpha_key)};
             if (!shape) bad(path);
             return t;
         };
@@ -628,6 +628,7 @@ class RunReader {
         std::string path;  // logical key path, without indices
         std::string display;
         int line = 0;
+        std::string given;  // the value as the file gives it, when a string with a unit
     };
 
     // "SSPI(3)" -> decelerator.inflation.area[3] at the element's line.
@@ -647,15 +648,29 @@ class RunReader {
             }
         }
         const CaseKey* key = case_key_of(base);
-        if (key == nullptr) return {std::string(name), std::string(name), 0};
+        if (key == nullptr) return {std::string(name), std::string(name), 0, {}};
         const Lookup l = find(key->path);
-        Reference ref{std::string(key->path), l.display, l.line < 0 ? 0 : l.line};
+        Reference ref{std::string(key->path), l.display, l.line < 0 ? 0 : l.line, {}};
         const toml::node* n = l.node;
         for (const std::size_t i : index) {
             ref.display += "[" + std::to_string(i) + "]";
             const auto* a = n ? n->as_array() : nullptr;
             n = a && i >= 1 && i <= a->size() ? a->get(i - 1) : nullptr;
             if (n) ref.line = line_of(*n);
+        }
+        const Dimension dim = key->dimension;
+        // A value given in another unit than the message's (SI; degrees for angles).
+        if (n && n->is_string() && dim != Dimension::angle && dim != Dimension::angular_rate) {
+            const std::string& text = n->as_string()->get();
+            const auto q = parse_quantity(text, dim);
+            const auto start = text.find_first_not_of(" +");
+            double number = 0;
+            if (start != std::string::npos)
+                std::from_chars(text.data() + start, text.data() + text.size(), number);
+            if (q.si && *q.si != number) {
+                ref.given =
+                    " (in " + std::string(si_unit(dim)) + "; the file gives \"" + text + "\")";
+            }
         }
         return ref;
     }
@@ -679,7 +694,7 @@ class RunReader {
                 continue;
             std::string field;
             for (const auto& r : refs) field += (field.empty() ? "" : ", ") + r.display;
-            add(refs.front().line, field, p.message);
+            add(refs.front().line, field, p.message + (refs.size() == 1 ? refs.front().given : ""));
         }
     }
 
@@ -729,7 +744,12 @@ class FileReader {
                 }
             }
         }
-        if (!multi) overlays.push_back(top);
+        // Without a usable [[runs]] entry the top level is read as one run,
+        // so that its own problems are found too.
+        if (overlays.empty()) {
+            overlays.push_back(top);
+            multi = false;
+        }
 
         int number = 0;
         for (const Layer& overlay : overlays) {
@@ -748,12 +768,11 @@ class FileReader {
 
         merge(found, multi);
         if (!problems_.empty()) {
-            std::stable_sort(problems_.begin(), problems_.end(),
-                             [](const auto& a, const auto& b) {
-                                 const int la = a.first > 0 ? a.first : INT_MAX;
-                                 const int lb = b.first > 0 ? b.first : INT_MAX;
-                                 return la < lb;
-                             });
+            std::stable_sort(problems_.begin(), problems_.end(), [](const auto& a, const auto& b) {
+                const int la = a.first > 0 ? a.first : INT_MAX;
+                const int lb = b.first > 0 ? b.first : INT_MAX;
+                return la < lb;
+            });
             std::vector<InputProblem> problems;
             for (auto& [line, p] : problems_) problems.push_back(std::move(p));
             throw CaseFileError(std::move(problems));
@@ -763,9 +782,9 @@ class FileReader {
 
   private:
     void add(int line, std::string field, std::string message) {
-        problems_.emplace_back(line, InputProblem{file_, line > 0 ? "line " + std::to_string(line)
-                                                                  : std::string(),
-                                                  std::move(field), std::move(message)});
+        problems_.emplace_back(
+            line, InputProblem{file_, line > 0 ? "line " + std::to_string(line) : std::string(),
+                               std::move(field), std::move(message)});
     }
 
     void read_outputs(CaseOutputs& o) {
@@ -816,7 +835,19 @@ class FileReader {
                         ": give it at the top level)");
                 continue;
             }
-            if (key.find('.') == std::string::npos && known_.leaf(p)) continue;
+            if (key.find('.') == std::string::npos && known_.leaf(p)) {
+                // A unit key goes with its array, in the same table.
+                const std::string array = key.size() > 5 && key.ends_with("_unit")
+                                              ? key.substr(0, key.size() - 5)
+                                              : std::string();
+                if (!array.empty() && known_.leaf(path.empty() ? array : path + "." + array) &&
+                    t.get(array) == nullptr) {
+                    add(static_cast<int>(k.source().begin.line), prefix + p,
+                        "expected the array " + array + " beside its unit key, found no " + array +
+                            " in this table");
+                }
+                continue;
+            }
             if (key.find('.') == std::string::npos && known_.table(p)) {
                 if (const auto* sub = node.as_table()) walk(*sub, p, prefix);
                 continue;
@@ -829,11 +860,10 @@ class FileReader {
                  const std::string& prefix) {
         auto kids = known_.children(parent);
         if (!prefix.empty() && parent.empty()) {
-            kids.erase(std::remove_if(kids.begin(), kids.end(),
-                                      [](const std::string& k) {
-                                          return k == "runs" || k == "outputs";
-                                      }),
-                       kids.end());
+            kids.erase(
+                std::remove_if(kids.begin(), kids.end(),
+                               [](const std::string& k) { return k == "runs" || k == "outputs"; }),
+                kids.end());
         }
         std::string list;
         for (const auto& k : kids) list += (list.empty() ? "" : ", ") + k;
@@ -910,10 +940,12 @@ CaseFile parse_case_toml(std::string_view text, const std::string& file_name) {
         root = toml::parse(text, std::string_view(file_name));
     } catch (const toml::parse_error& e) {
         const auto& at = e.source().begin;
-        throw CaseFileError({InputProblem{
-            file_name, at.line > 0 ? "line " + std::to_string(at.line) : std::string(), {},
-            "expected valid TOML, found a syntax error at column " + std::to_string(at.column) +
-                ": " + std::string(e.description())}});
+        throw CaseFileError(
+            {InputProblem{file_name,
+                          at.line > 0 ? "line " + std::to_string(at.line) : std::string(),
+                          {},
+                          "expected valid TOML, found a syntax error at column " +
+                              std::to_string(at.column) + ": " + std::string(e.description())}});
     }
     return FileReader(root, file_name).read();
 }

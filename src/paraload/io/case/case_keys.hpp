@@ -24,6 +24,7 @@ struct CaseKey {
     std::string_view fortran;  // "SSPI"
     KeyKind kind;
     Dimension dimension;
+    std::string_view meaning;  // a few words, for comments
 };
 
 // Every key that holds a deck input, in the order of the deck's cards within

@@ -1,0 +1,38 @@
+// The paraload subcommands. Each takes its parsed arguments and returns the
+// process exit status (README, "Exit codes").
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace paraload::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitNumericalFailure = 3;
+inline constexpr int kExitInternal = 4;
+
+struct RunArgs {
+    std::string input;  // a card deck, a .toml case, or empty for the built-in sample
+    std::string csv, listing, summary, plots;
+    std::string equations;  // "1973" | "manual" | empty: as the input says
+    std::string rcs;        // "on" | "off" | empty
+    std::vector<std::string> switches;
+    bool quiet = false;
+};
+int run_command(const RunArgs& args);
+
+struct ConvertArgs {
+    std::string deck;
+    std::string output;
+};
+int convert_command(const ConvertArgs& args);
+
+struct PlotArgs {
+    std::string csv;
+    std::string output_dir;
+};
+int plot_command(const PlotArgs& args);
+
+}  // namespace paraload::app

@@ -1,0 +1,425 @@
+#include "paraload/io/case/case_writer.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "paraload/io/case/case_keys.hpp"
+#include "paraload/model_options.hpp"
+
+namespace paraload {
+
+namespace {
+
+// The deck reader's factor, and the unit table's "deg": the same double.
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// The shortest degree value d with d * pi/180 == rad, as text; none when no
+// double near rad / (pi/180) gives rad back.
+std::optional<std::string> degrees(double rad) {
+    if (!std::isfinite(rad)) return std::nullopt;
+    const double d0 = rad / kRadPerDeg;
+    std::vector<double> candidates{d0};
+    double up = d0, down = d0;
+    for (int i = 0; i < 4; ++i) {
+        up = std::nextafter(up, std::numeric_limits<double>::infinity());
+        down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+        candidates.push_back(up);
+        candidates.push_back(down);
+    }
+    std::optional<std::string> best;
+    for (const double d : candidates) {
+        if (d * kRadPerDeg != rad || std::signbit(d) != std::signbit(rad)) continue;
+        const std::string t = toml_number(d);
+        if (!best || t.size() < best->size()) best = t;
+    }
+    return best;
+}
+
+struct Entry {
+    Entry(std::string k, std::string v, std::string u, std::string c, bool b)
+        : key(std::move(k)),
+          value(std::move(v)),
+          unit(std::move(u)),
+          comment(std::move(c)),
+          block(b) {}
+    std::string key;      // relative to the section: "mass", "cg_offset.axial"
+    std::string value;    // TOML text, possibly over several lines
+    std::string unit;     // non-empty: `KEY_unit = "UNIT"` goes with it
+    std::string comment;  // "M [kg] mass"
+    bool block = false;   // several lines: the comment goes above
+    // In a table of parallel arrays: the comments of the whole table, written
+    // above its first array, and the width its keys are padded to.
+    std::string preface;
+    std::size_t key_width = 0;
+};
+
+struct Section {
+    std::string name;
+    std::vector<Entry> entries;
+};
+
+std::string comment_for(const std::string& path, const std::string& unit) {
+    const CaseKey* k = case_key_at(path);
+    if (k == nullptr) return {};
+    std::string c(k->fortran);
+    if (!unit.empty()) c += " [" + unit + "]";
+    return c + " " + std::string(k->meaning);
+}
+
+std::string join_array(const std::vector<std::string>& items) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
+    return s + "]";
+}
+
+// Right-aligns element i of every array to the widest element i.
+std::vector<std::string> aligned(const std::vector<std::vector<std::string>>& arrays) {
+    std::vector<std::size_t> width;
+    for (const auto& a : arrays) {
+        if (width.size() < a.size()) width.resize(a.size(), 0);
+        for (std::size_t i = 0; i < a.size(); ++i) width[i] = std::max(width[i], a[i].size());
+    }
+    std::vector<std::string> out;
+    for (const auto& a : arrays) {
+        std::vector<std::string> padded;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            padded.push_back(std::string(width[i] - a[i].size(), ' ') + a[i]);
+        out.push_back(join_array(padded));
+    }
+    return out;
+}
+
+std::vector<std::string> numbers(const std::vector<double>& v) {
+    std::vector<std::string> out;
+    for (const double x : v) out.push_back(toml_number(x));
+    return out;
+}
+
+class Builder {
+  public:
+    std::vector<Section> sections;
+
+    void section(std::string name) { sections.push_back({std::move(name), {}}); }
+
+    std::string path(const std::string& key) const { return sections.back().name + "." + key; }
+
+    void text(const std::string& key, const std::string& value) {
+        add({key, toml_string(value), {}, comment_for(path(key), ""), false});
+    }
+
+    void count(const std::string& key, int value) {
+        add({key, std::to_string(value), {}, comment_for(path(key), "steps"), false});
+    }
+
+    void quantity(const std::string& key, double value) {
+        const CaseKey* k = case_key_at(path(key));
+        const Dimension dim = k ? k->dimension : Dimension::dimensionless;
+        if (dim == Dimension::angle || dim == Dimension::angular_rate) {
+            const std::string unit = dim == Dimension::angle ? "deg" : "deg/s";
+            if (const auto d = degrees(value)) {
+                add({key, "\"" + *d + " " + unit + "\"", {}, comment_for(path(key), unit), false});
+                return;
+            }
+        }
+        add({key,
+             toml_number(value),
+             {},
+             comment_for(path(key), std::string(si_unit(dim))),
+             false});
+    }
+
+    // Parallel arrays of one table, aligned column by column. An array of
+    // angles is written in degrees (with KEY_unit = "deg") when every value
+    // gives its radians back.
+    void series(const std::vector<std::pair<std::string, std::vector<double>>>& arrays) {
+        std::vector<std::vector<std::string>> texts;
+        std::vector<std::string> unit_keys, comment_units;
+        for (const auto& [key, values] : arrays) {
+            const CaseKey* k = case_key_at(path(key));
+            const Dimension dim = k ? k->dimension : Dimension::dimensionless;
+            std::vector<std::string> t;
+            bool in_degrees = dim == Dimension::angle && !values.empty();
+            for (std::size_t i = 0; in_degrees && i < values.size(); ++i) {
+                const auto d = degrees(values[i]);
+                if (d) t.push_back(*d);
+                in_degrees = d.has_value();
+            }
+            if (!in_degrees) t = numbers(values);
+            texts.push_back(std::move(t));
+            unit_keys.push_back(in_degrees ? "deg" : "");
+            comment_units.push_back(in_degrees ? "deg" : std::string(si_unit(dim)));
+        }
+        const auto lines = aligned(texts);
+        std::size_t key_width = 0;
+        std::string preface;
+        for (std::size_t i = 0; i < arrays.size(); ++i) {
+            key_width = std::max(key_width, arrays[i].first.size());
+            preface += "# " + comment_for(path(arrays[i].first), comment_units[i]) + "\n";
+        }
+        for (std::size_t i = 0; i < arrays.size(); ++i) {
+            const std::string& key = arrays[i].first;
+            Entry e{key, lines[i], unit_keys[i], comment_for(path(key), comment_units[i]), false};
+            if (arrays.size() > 1) {
+                e.preface = i == 0 ? preface : "";
+                e.key_width = key_width;
+            }
+            add(std::move(e));
+        }
+    }
+
+    // A coefficient table: one row per Mach number.
+    void grid(const std::string& key, const Table2D& t) {
+        const std::size_t columns = t.alpha.size();
+        std::vector<std::vector<std::string>> rows;
+        for (std::size_t start = 0; start < t.values.size();
+             start += std::max<std::size_t>(columns, 1)) {
+            const std::size_t end =
+                std::min(t.values.size(), start + std::max<std::size_t>(columns, 1));
+            rows.push_back(numbers(std::vector<double>(t.values.begin() + static_cast<long>(start),
+                                                       t.values.begin() + static_cast<long>(end))));
+        }
+        while (rows.size() < t.mach.size()) rows.emplace_back();
+        std::string value = "[\n";
+        for (const auto& line : aligned(rows)) value += "    " + line + ",\n";
+        value += "]";
+        add({key, value, {}, comment_for(path(key), ""), true});
+    }
+
+  private:
+    void add(Entry e) { sections.back().entries.push_back(std::move(e)); }
+};
+
+std::vector<Section> sections_of(const Case& c) {
+    Builder b;
+    b.section("titles");
+    b.text("atmosphere", c.titles.atmosphere);
+    b.text("time_title", c.titles.time_title);
+    b.text("area_title", c.titles.area_title);
+    b.text("header", c.titles.header);
+    b.text("condition", c.titles.condition);
+
+    const auto aero = [&](const std::string& body, const AeroTables& a) {
+        b.section(body + ".aero");
+        b.series({{"mach", a.axial.mach}});
+        b.series({{"alpha", a.axial.alpha}});
+        b.grid("axial", a.axial);
+        b.grid("normal", a.normal);
+        b.grid("moment", a.moment);
+        b.grid("damping_moment", a.damping_moment);
+    };
+
+    const auto& fb = c.forebody;
+    b.section("forebody");
+    b.quantity("mass", fb.mass);
+    b.quantity("pitch_inertia", fb.pitch_inertia);
+    b.quantity("reference_area", fb.reference_area);
+    b.quantity("reference_length", fb.reference_length);
+    b.quantity("cg_offset.axial", fb.cg_axial);
+    b.quantity("cg_offset.lateral", fb.cg_lateral);
+    aero("forebody", fb.aero);
+
+    const auto& dc = c.decelerator;
+    b.section("decelerator");
+    b.quantity("mass", dc.mass);
+    b.quantity("reference_length", dc.reference_length);
+    b.quantity("deck_only.pitch_inertia", dc.pitch_inertia_input);
+    b.quantity("deck_only.confluence_offset", dc.confluence_offset_input);
+    b.quantity("deck_only.inflation_duration", dc.inflation_duration);
+    b.quantity("deck_only.inflation_start", dc.inflation_start);
+    b.section("decelerator.inflation");
+    b.series({{"time", dc.inflation.time},
+              {"area", dc.inflation.area},
+              {"added_mass", dc.inflation.added_mass},
+              {"pitch_inertia", dc.inflation.pitch_inertia}});
+    aero("decelerator", dc.aero);
+
+    b.section("riser");
+    b.quantity("length", c.riser.length);
+    b.quantity("damping", c.riser.damping);
+    b.section("riser.spring_constant");
+    b.series({{"tension", c.riser.spring_constant.x}, {"stiffness", c.riser.spring_constant.y}});
+
+    const auto& br = c.bridle;
+    b.section("bridle");
+    b.quantity("leg1_length", br.leg1_length);
+    b.quantity("leg2_length", br.leg2_length);
+    b.quantity("attach1.axial", br.attach1_axial);
+    b.quantity("attach1.lateral", br.attach1_lateral);
+    b.quantity("attach2.axial", br.attach2_axial);
+    b.quantity("attach2.lateral", br.attach2_lateral);
+    b.quantity("leg1_stiffness", br.leg1_stiffness);
+    b.quantity("leg2_stiffness", br.leg2_stiffness);
+
+    b.section("suspension_lines");
+    b.quantity("line1_length", c.suspension.line1_length);
+    b.quantity("line2_length", c.suspension.line2_length);
+    b.quantity("skirt_span", c.suspension.skirt_span);
+
+    b.section("gust");
+    b.series({{"time", c.gust.x}, {"velocity", c.gust.y}});
+
+    const auto& rc = c.reaction_control;
+    b.section("reaction_control");
+    b.quantity("max_torque", rc.max_torque);
+    b.quantity("rate_on", rc.rate_on);
+    b.quantity("rate_off", rc.rate_off);
+    b.quantity("valve_close_time", rc.valve_close_time);
+
+    const auto& in = c.initial;
+    b.section("initial");
+    b.quantity("range", in.range);
+    b.quantity("altitude", in.altitude);
+    b.quantity("pitch", in.pitch);
+    b.quantity("pitch_rate", in.pitch_rate);
+    b.quantity("speed", in.speed);
+    b.quantity("flight_path", in.flight_path);
+    b.section("initial.decelerator");
+    b.quantity("pitch", in.decel_pitch);
+    b.quantity("flight_path", in.decel_flight_path);
+    b.quantity("speed", in.decel_speed);
+    b.quantity("pitch_rate", in.decel_pitch_rate);
+
+    const auto& r = c.run;
+    b.section("run");
+    b.quantity("start_time", r.start_time);
+    b.quantity("step", r.step1);
+    b.quantity("step_after_switch", r.step2);
+    b.count("print_every", r.print_every1);
+    b.count("print_every_after_switch", r.print_every2);
+    b.quantity("step_switch_time", r.step_switch_time);
+    b.quantity("end_time", r.end_time);
+    b.quantity("end_altitude", r.end_altitude);
+    return b.sections;
+}
+
+constexpr std::size_t kCommentColumn = 44;
+constexpr std::size_t kLineWidth = 100;
+
+void write_line(std::ostream& out, const std::string& line, const std::string& comment) {
+    if (comment.empty()) {
+        out << line << "\n";
+    } else if (std::max(line.size() + 2, kCommentColumn) + comment.size() + 2 > kLineWidth) {
+        out << "# " << comment << "\n" << line << "\n";
+    } else {
+        out << line
+            << std::string(kCommentColumn > line.size() ? kCommentColumn - line.size() : 2, ' ')
+            << "# " << comment << "\n";
+    }
+}
+
+// One key; `in_table`: as part of its table of parallel arrays (the top level).
+void write_entry(std::ostream& out, const std::string& key, const Entry& e, bool in_table) {
+    if (!e.unit.empty())
+        write_line(out, key + "_unit = " + toml_string(e.unit), "the unit of " + key);
+    if (e.block) {
+        if (!e.comment.empty()) out << "# " << e.comment << "\n";
+        out << key << " = " << e.value << "\n";
+        return;
+    }
+    if (in_table && e.key_width > 0) {
+        out << e.preface << key << std::string(e.key_width - std::min(e.key_width, key.size()), ' ')
+            << " = " << e.value << "\n";
+        return;
+    }
+    write_line(out, key + " = " + e.value, e.comment);
+}
+
+void write_model(std::ostream& out) {
+    out << "\n[model]\n";
+    out << "equations = \"1973\"  # the program as listed; \"manual\": the manual's equations\n";
+    out << "# The switches (docs/deviations.md) follow `equations` unless set here; under "
+           "\"1973\":\n";
+    const ModelOptions o = ModelOptions::listing_1973();
+    for (const auto& sw : model_switches()) {
+        std::string key(sw.name);
+        std::replace(key.begin(), key.end(), '-', '_');
+        out << "# " << key << " = " << (o.*(sw.member) ? "true" : "false") << "  # "
+            << sw.description << "\n";
+    }
+}
+
+}  // namespace
+
+std::string toml_number(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    if (v == 0) return std::signbit(v) ? "-0.0" : "0";
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string s(buf, r.ptr);
+    const bool integral = s.find_first_of(".e") == std::string::npos;
+    if (integral && std::abs(v) >= 1e15) {
+        r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+        s.assign(buf, r.ptr);
+    }
+    return s;
+}
+
+std::string toml_string(const std::string& text) {
+    std::string s = "\"";
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (ch == '"' || ch == '\\') {
+            s += '\\';
+            s += ch;
+        } else if (c < 0x20 || c == 0x7F) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned>(c));
+            s += buf;
+        } else {
+            s += ch;
+        }
+    }
+    return s + "\"";
+}
+
+std::string convert_deck_to_toml(const Deck& deck) {
+    std::ostringstream out;
+    const std::size_t n = deck.runs.size();
+    out << "# paraload case file, converted from the 1973 card deck " << deck.file << ".\n"
+        << "# docs/case-format.md describes every key. Beside each key: the manual's FORTRAN\n"
+        << "# name (NASA-CR-124259, section IV-1), the unit, and what it is. Values are SI (m,\n"
+        << "# kg, s, N) as in the deck; angles are in degrees as on the deck's cards.\n";
+    if (n > 1) {
+        out << "#\n# The deck has " << n << " runs. The top level holds the tables they share "
+            << "and the\n# values of run 1; each [[runs]] entry at the end is one run and gives "
+            << "what\n# differs from run 1.\n";
+    }
+    write_model(out);
+    if (n == 0) return out.str();
+
+    const auto base = sections_of(deck.runs.front());
+    for (const Section& s : base) {
+        out << "\n[" << s.name << "]\n";
+        for (const Entry& e : s.entries) write_entry(out, e.key, e, true);
+    }
+    if (n == 1) return out.str();
+    for (std::size_t r = 0; r < n; ++r) {
+        const Case& c = deck.runs[r];
+        out << "\n# Run " << r + 1;
+        if (c.origin.first_card > 0) out << " (deck card " << c.origin.first_card << ")";
+        out << (r == 0 ? ": the top-level values.\n" : ": what differs from run 1.\n");
+        out << "[[runs]]\n";
+        if (r == 0) continue;
+        const auto mine = sections_of(c);
+        for (std::size_t i = 0; i < mine.size(); ++i) {
+            for (std::size_t j = 0; j < mine[i].entries.size(); ++j) {
+                const Entry& e = mine[i].entries[j];
+                const Entry& first = base[i].entries[j];
+                if (e.value == first.value && e.unit == first.unit) continue;
+                write_entry(out, mine[i].name + "." + e.key, e, false);
+            }
+        }
+    }
+    return out.str();
+}
+
+}  // namespace paraload

@@ -1,0 +1,350 @@
+#include "paraload/io/output/plots.hpp"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace paraload {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string shortest(double v) {
+    if (!std::isfinite(v)) return "NaN";
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, ec == std::errc{} ? end : buffer);
+}
+
+std::string fixed(const char* fmt, double v) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, fmt, v);
+    return buffer;
+}
+
+// A gnuplot double-quoted string (\n is a line break inside it).
+std::string gp_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '\\' || c == '"') out += '\\';
+        if (c == '\n') {
+            out += "\\n";
+            continue;
+        }
+        out += c;
+    }
+    return out + "\"";
+}
+
+// A POSIX shell single-quoted word.
+std::string sh_quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) {
+        if (c == '\'')
+            out += "'\\''";
+        else
+            out += c;
+    }
+    return out + "'";
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string trimmed(const std::string& s) {
+    const std::size_t last = s.find_last_not_of(" \t\r\n");
+    if (last == std::string::npos) return "";
+    const std::size_t first = s.find_first_not_of(" \t\r\n");
+    return s.substr(first, last - first + 1);
+}
+
+struct Panel {
+    int column;  // 1-based in the .dat file
+    std::string label;
+};
+
+struct Figure {
+    std::string stem;      // "run1_figure10"
+    std::string subtitle;  // second title line
+    std::vector<Panel> panels;
+    int height;      // PNG/SVG height in pixels
+    bool mark_peak;  // the tension figure
+};
+
+int column_of(const char* name) {
+    const auto& cols = plot_columns();
+    for (std::size_t i = 0; i < cols.size(); ++i)
+        if (std::string(cols[i].name) == name) return static_cast<int>(i) + 1;
+    return 0;
+}
+
+std::string label_of(const char* name) {
+    for (const PlotColumn& c : plot_columns())
+        if (std::string(c.name) == name) return c.label;
+    return name;
+}
+
+// The gnuplot script of one figure: every panel is placed by hand (screen
+// margins) so the panels line up and share one time axis, labelled once.
+std::string script(const Figure& f, const PlotData& d, const std::string& dat, double t0, double t1,
+                   const PlotOptions& o) {
+    const std::string title = (d.title.empty() ? std::string() : d.title + "\n") + "run " +
+                              std::to_string(d.run_number) + ": " + f.subtitle;
+    std::string s;
+    s += "# paraload: " + f.subtitle + ", run " + std::to_string(d.run_number) + ".\n";
+    s += "# Data: " + dat + " (columns:";
+    int i = 1;
+    for (const PlotColumn& c : plot_columns()) s += " " + std::to_string(i++) + " " + c.name;
+    s += "; units in its header).\n";
+    s += "# Writes " + f.stem + ".svg and " + f.stem +
+         ".png. To restyle, edit this file and rerun it from its directory:\n";
+    s += "#   gnuplot " + f.stem + ".gp\n";
+    s += "set encoding utf8\n";
+    s += "datafile = " + gp_string(dat) + "\n";
+    s += "page_title = " + gp_string(title) + "\n";
+    s += "t_min = " + shortest(t0) + "\nt_max = " + shortest(t1) + "\n";
+    double peak = 0, peak_t = 0;
+    if (f.mark_peak) {
+        if (d.peak_tension && d.peak_tension_time) {
+            peak = *d.peak_tension;
+            peak_t = *d.peak_tension_time;
+        } else {
+            bool any = false;
+            for (std::size_t k = 0; k < d.TENS.size() && k < d.T.size(); ++k) {
+                if (std::isfinite(d.TENS[k]) && (!any || d.TENS[k] > peak)) {
+                    peak = d.TENS[k];
+                    peak_t = d.T[k];
+                    any = true;
+                }
+            }
+        }
+        s += "peak_N = " + shortest(peak) + "\npeak_t = " + shortest(peak_t) + "\n";
+        s += "peak_text = " +
+             gp_string(fixed("peak %.0f N", peak) + fixed(" at T = %.3f s", peak_t) +
+                       (d.peak_tension ? " (over every step)" : "")) +
+             "\n";
+        s += "$peak << EOD\n" + shortest(peak_t) + " " + shortest(peak) + "\nEOD\n";
+    }
+    const int n = static_cast<int>(f.panels.size());
+    // Screen fractions: the title above `top`, the time axis's labels below
+    // `bottom`, a small gap between panels.
+    const double top = n > 1 ? 0.925 : 0.85, bottom = n > 1 ? 0.075 : 0.13, gap = 0.022;
+    const double h = (top - bottom) / n;
+    s += "do for [format in \"svg png\"] {\n";
+    s += "  if (format eq \"svg\") {\n";
+    s += "    set terminal svg size " + std::to_string(o.png_width) + "," +
+         std::to_string(f.height) +
+         " dynamic noenhanced font \"Helvetica,14\" background rgb \"white\"\n";
+    s += "    set output " + gp_string(f.stem + ".svg") + "\n";
+    s += "  } else {\n";
+    s += "    set terminal pngcairo size " + std::to_string(o.png_width) + "," +
+         std::to_string(f.height) + " noenhanced font \"Helvetica,12\" background rgb \"white\"\n";
+    s += "    set output " + gp_string(f.stem + ".png") + "\n";
+    s += "  }\n";
+    s += "  reset\n";
+    s += "  set multiplot title page_title font \",15\"\n";
+    s += "  set grid\n  set key off\n  set xrange [t_min:t_max]\n";
+    s += "  set format y \"%.10g\"\n  set ytics nomirror\n";
+    s += "  set lmargin at screen 0.14\n  set rmargin at screen 0.96\n";
+    s += "  # Each panel's y label is a screen label at one x, so the labels line up\n";
+    s += "  # whatever the width of the tic labels.\n";
+    s += "  unset ylabel\n";
+    for (int p = 0; p < n; ++p) {
+        const Panel& panel = f.panels[static_cast<std::size_t>(p)];
+        const double ptop = top - p * h, pbottom = top - (p + 1) * h + (p < n - 1 ? gap : 0.0);
+        const bool tension = panel.column == column_of("TENS");
+        s += "  # panel " + std::to_string(p + 1) + ": " + panel.label + "\n";
+        s += "  set tmargin at screen " + fixed("%.4f", ptop) + "\n";
+        s += "  set bmargin at screen " + fixed("%.4f", pbottom) + "\n";
+        s += "  set label 10 " + gp_string(panel.label) + " at screen 0.035, screen " +
+             fixed("%.4f", 0.5 * (ptop + pbottom)) + " center rotate by 90\n";
+        // A tension is never negative: start its axis at zero.
+        s += tension ? "  set yrange [0:*]\n" : "  set yrange [*:*]\n";
+        if (p == n - 1) {
+            s += "  set format x \"%g\"\n  set xlabel \"Time [s]\"\n";
+        } else {
+            s += "  set format x \"\"\n  unset xlabel\n";
+        }
+        if (f.mark_peak) {
+            // Room above the peak for its label.
+            s += "  set offsets 0, 0, graph 0.12, 0\n";
+            const bool right_half = peak_t > 0.5 * (t0 + t1);
+            s += "  set label 1 peak_text at peak_t, peak_N " +
+                 std::string(right_half ? "right offset character -1.5, 0.8"
+                                        : "left offset character 1.5, 0.8") +
+                 " front textcolor rgb \"#c00000\"\n";
+            s += "  plot datafile using 1:" + std::to_string(panel.column) +
+                 " with lines linewidth 2 linecolor rgb \"#1f4e9c\", \\\n"
+                 "       $peak using 1:2 with points pointtype 7 pointsize 1.6 linecolor rgb "
+                 "\"#c00000\"\n";
+        } else {
+            s += "  plot datafile using 1:" + std::to_string(panel.column) +
+                 " with lines linewidth 2 linecolor rgb \"#1f4e9c\"\n";
+        }
+    }
+    s += "  unset multiplot\n  set output\n}\n";
+    return s;
+}
+
+void run_gnuplot(const PlotOptions& o, const fs::path& dir, const std::string& script_name) {
+    const std::string command = "cd " + sh_quote(dir.string()) + " && " + sh_quote(o.gnuplot) +
+                                " " + sh_quote(script_name) + " 2>&1";
+    std::fflush(nullptr);
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) throw PlotError("cannot start gnuplot (" + o.gnuplot + "): popen failed");
+    std::string output;
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+    const int status = pclose(pipe);
+    if (status == -1) throw PlotError("cannot run gnuplot (" + o.gnuplot + "): pclose failed");
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (code == 127)
+        throw PlotError("gnuplot not found: cannot run '" + o.gnuplot +
+                        "' (install gnuplot, e.g. the Debian package gnuplot-nox)" +
+                        (output.empty() ? "" : ": " + output));
+    if (code != 0)
+        throw PlotError("gnuplot failed (exit status " + std::to_string(code) + ") on " +
+                        (dir / script_name).string() + (output.empty() ? "" : ":\n" + output));
+}
+
+}  // namespace
+
+const std::vector<PlotColumn>& plot_columns() {
+    static const std::vector<PlotColumn> columns{
+        {"T", "Time [s]", &PlotData::T},
+        {"Z", "Altitude [m]", &PlotData::Z},
+        {"DYPR", "Dynamic pressure [N/m²]", &PlotData::DYPR},
+        {"V", "Velocity [m/s]", &PlotData::V},
+        {"TENS", "Riser tension [N]", &PlotData::TENS},
+        {"THEDEG", "Pitch attitude [deg]", &PlotData::THEDEG},
+        {"THEDDE", "Pitch velocity [deg/s]", &PlotData::THEDDE},
+        {"GAMDEG", "Flight-path angle [deg]", &PlotData::GAMDEG},
+        {"ALPDEG", "Angle of attack [deg]", &PlotData::ALPDEG},
+    };
+    return columns;
+}
+
+PlotData plot_data(const RunResult& result, const Case& c) {
+    PlotData d;
+    d.title = trimmed(c.titles.header);
+    d.run_number = result.run_number;
+    for (const PrintRecord& b : result.blocks) {
+        d.T.push_back(b.time);
+        d.Z.push_back(b.altitude);
+        d.DYPR.push_back(b.dynamic_pressure);
+        d.V.push_back(b.speed);
+        d.TENS.push_back(b.riser_tension);
+        d.THEDEG.push_back(b.pitch_deg);
+        d.THEDDE.push_back(b.pitch_rate_deg);
+        d.GAMDEG.push_back(b.flight_path_deg);
+        d.ALPDEG.push_back(b.angle_of_attack_deg);
+    }
+    d.peak_tension = result.peak_tension;
+    d.peak_tension_time = result.peak_tension_time;
+    return d;
+}
+
+std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
+                                     const PlotOptions& o) {
+    const std::size_t rows = d.T.size();
+    if (rows == 0)
+        throw std::runtime_error("run " + std::to_string(d.run_number) +
+                                 ": no printed blocks to plot");
+    for (const PlotColumn& c : plot_columns())
+        if ((d.*c.values).size() != rows)
+            throw std::runtime_error("run " + std::to_string(d.run_number) + ": column " + c.name +
+                                     " has " + std::to_string((d.*c.values).size()) +
+                                     " values, T has " + std::to_string(rows));
+    const fs::path root(dir.empty() ? "." : dir);
+    std::error_code ec;
+    fs::create_directories(root, ec);
+    if (!fs::is_directory(root)) throw std::runtime_error("cannot create directory " + dir);
+
+    const std::string run = "run" + std::to_string(d.run_number);
+    std::vector<std::string> written;
+
+    // The data: the CSV's columns and values (shortest round-trip text).
+    std::string dat = "# paraload plot data, run " + std::to_string(d.run_number);
+    if (!d.title.empty()) dat += ": " + d.title;
+    dat += "\n# one row per printed block; columns (CSV names, units):\n#";
+    for (const PlotColumn& c : plot_columns()) dat += std::string(" ") + c.name;
+    dat += "\n#";
+    for (const PlotColumn& c : plot_columns()) {
+        const std::string label = c.label;
+        dat += " " + label.substr(label.find('['));
+    }
+    dat += "\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+        bool first = true;
+        for (const PlotColumn& c : plot_columns()) {
+            if (!first) dat += ' ';
+            first = false;
+            dat += shortest((d.*c.values)[r]);
+        }
+        dat += '\n';
+    }
+    const std::string dat_name = run + ".dat";
+    write_file(root / dat_name, dat);
+    written.push_back((root / dat_name).string());
+
+    double t0 = INFINITY, t1 = -INFINITY;
+    for (double t : d.T) {
+        if (!std::isfinite(t)) continue;
+        t0 = std::min(t0, t);
+        t1 = std::max(t1, t);
+    }
+    if (!(t0 <= t1)) t0 = 0, t1 = 1;
+    if (t0 == t1) t0 -= 0.5, t1 += 0.5;
+
+    const Figure figures[] = {
+        {run + "_figure10",
+         "altitude, dynamic pressure, velocity and riser tension (Figure 10)",
+         {{column_of("Z"), label_of("Z")},
+          {column_of("DYPR"), label_of("DYPR")},
+          {column_of("V"), label_of("V")},
+          {column_of("TENS"), label_of("TENS")}},
+         o.png_height,
+         false},
+        {run + "_figure10a",
+         "pitch attitude, pitch velocity, flight-path angle and angle of attack (Figure 10a)",
+         {{column_of("THEDEG"), label_of("THEDEG")},
+          {column_of("THEDDE"), label_of("THEDDE")},
+          {column_of("GAMDEG"), label_of("GAMDEG")},
+          {column_of("ALPDEG"), label_of("ALPDEG")}},
+         o.png_height,
+         false},
+        {run + "_tension",
+         "riser tension",
+         {{column_of("TENS"), label_of("TENS")}},
+         std::max(300, o.png_height / 2),
+         true},
+    };
+    for (const Figure& f : figures) {
+        const std::string gp = f.stem + ".gp";
+        write_file(root / gp, script(f, d, dat_name, t0, t1, o));
+        written.push_back((root / gp).string());
+        // So that an image left by an earlier run cannot pass for this one's.
+        for (const char* ext : {".svg", ".png"}) fs::remove(root / (f.stem + ext), ec);
+        run_gnuplot(o, root, gp);
+        for (const char* ext : {".svg", ".png"}) {
+            const fs::path image = root / (f.stem + ext);
+            if (!fs::exists(image) || fs::file_size(image) == 0)
+                throw PlotError("gnuplot ran " + (root / gp).string() + " but did not write " +
+                                image.string());
+            written.push_back(image.string());
+        }
+    }
+    return written;
+}
+
+}  // namespace paraload

@@ -1,0 +1,76 @@
+// Plots of a run's printed blocks with gnuplot: the users manual's Figure 10
+// (altitude, dynamic pressure, velocity and riser tension against time),
+// Figure 10a (pitch attitude, pitch velocity, flight-path angle and angle of
+// attack against time), and the riser tension with its peak marked.
+//
+// Each figure is a stack of panels sharing the time axis, one curve per
+// panel, each with its own labelled axis and unit; the title is the run's
+// HEADER card and run number. For run N in DIR, write_plots() writes
+//   DIR/runN.dat               the data: T Z DYPR V TENS THEDEG THEDDE GAMDEG ALPDEG
+//                              (the CSV's columns and values, full precision)
+//   DIR/runN_figure10.gp       gnuplot scripts, one per figure; each writes its
+//   DIR/runN_figure10a.gp      figure as SVG and as PNG. Edit and rerun
+//   DIR/runN_tension.gp        (`cd DIR && gnuplot runN_figure10.gp`) to restyle.
+//   DIR/runN_figure10.svg .png, DIR/runN_figure10a.svg .png, DIR/runN_tension.svg .png
+// The scripts name the data file and the images relative to DIR.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "paraload/case.hpp"
+#include "paraload/run/run_result.hpp"
+
+namespace paraload {
+
+struct PlotData {
+    std::string title;  // the HEADER card (or, from a CSV, the file's name)
+    int run_number = 1;
+    // One value per printed block, in the listing's units (CSV columns).
+    std::vector<double> T;       // time [s]
+    std::vector<double> Z;       // altitude [m]
+    std::vector<double> DYPR;    // dynamic pressure [N/m^2]
+    std::vector<double> V;       // velocity [m/s]
+    std::vector<double> TENS;    // riser tension [N]
+    std::vector<double> THEDEG;  // pitch attitude [deg]
+    std::vector<double> THEDDE;  // pitch velocity [deg/s]
+    std::vector<double> GAMDEG;  // flight-path angle [deg]
+    std::vector<double> ALPDEG;  // angle of attack [deg]
+    // The peak riser tension over every step and its time (RunResult); when
+    // absent, the tension figure marks the largest printed TENS.
+    std::optional<double> peak_tension, peak_tension_time;
+};
+
+// The columns of PlotData, in the .dat file's order.
+struct PlotColumn {
+    const char* name;   // CSV column
+    const char* label;  // axis label with unit
+    std::vector<double> PlotData::*values;
+};
+const std::vector<PlotColumn>& plot_columns();
+
+// From a run: the printed blocks, the case's HEADER, the run's peak tension.
+PlotData plot_data(const RunResult& result, const Case& c);
+
+struct PlotOptions {
+    std::string gnuplot = "gnuplot";          // the program to run (looked up on PATH)
+    int png_width = 1000, png_height = 1200;  // pixels (the tension figure is shorter)
+};
+
+// Thrown when gnuplot cannot be run or fails; the message says which and
+// includes what gnuplot printed.
+class PlotError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Writes the data, the scripts and the images of one run in `dir` (created
+// if missing); returns the paths written (data, scripts, images). Throws
+// PlotError (gnuplot missing, failing, or an image not written) or
+// std::runtime_error (a file cannot be written; no printed blocks).
+std::vector<std::string> write_plots(const std::string& dir, const PlotData& data,
+                                     const PlotOptions& options = {});
+
+}  // namespace paraload

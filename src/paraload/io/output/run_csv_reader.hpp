@@ -1,0 +1,28 @@
+// Reads a paraload CSV (`paraload run --csv`) back into plot data, one
+// PlotData per RUN, in the order the runs first appear.
+//
+// The first line must be a header whose first field is RUN and which names
+// at least the plotted columns (T, Z, DYPR, V, TENS, THEDEG, THEDDE, GAMDEG,
+// ALPDEG); every other line must have as many fields as the header, an
+// integer RUN, and a number (or `nan`, as the writer puts a non-finite
+// value) in every other column. A blank last line is allowed. Anything else is
+// refused with an InputError naming the file and the line.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "paraload/io/input_error.hpp"
+#include "paraload/io/output/plots.hpp"
+
+namespace paraload {
+
+// Each PlotData's title is the file's name (a CSV does not hold the HEADER
+// card). Throws InputError, also when the file cannot be read.
+std::vector<PlotData> read_run_csv(const std::string& path);
+
+// The same from text; `file_name` is used in titles and messages.
+std::vector<PlotData> parse_run_csv(std::string_view text, const std::string& file_name);
+
+}  // namespace paraload

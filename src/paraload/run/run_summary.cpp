@@ -1,0 +1,193 @@
+#include "paraload/run/run_summary.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <utility>
+
+#include "paraload/run/print_record_builder.hpp"
+
+namespace paraload {
+namespace {
+
+void update(Peak& p, double v, double t) {
+    if (!std::isfinite(v)) return;
+    const double a = std::abs(v);
+    if (!p.observed || a > p.magnitude) {
+        p.magnitude = a;
+        p.value = v;
+        p.time = t;
+        p.observed = true;
+    }
+}
+
+bool slack_leg_of(BridleConfiguration c, SlackLeg& leg) {
+    switch (c) {
+        case BridleConfiguration::both_legs:
+            return false;
+        case BridleConfiguration::at_attach_point2:
+            leg = SlackLeg::leg1;
+            return true;
+        case BridleConfiguration::at_attach_point1:
+            leg = SlackLeg::leg2;
+            return true;
+    }
+    return false;
+}
+
+// "bridle iteration did not converge at N calls in all ..." -> N, or -1.
+long count_in_message(const std::string& message) {
+    static const std::string kLead = "did not converge at ";
+    const std::size_t at = message.find(kLead);
+    if (at == std::string::npos) return -1;
+    const char* begin = message.c_str() + at + kLead.size();
+    char* end = nullptr;
+    const long n = std::strtol(begin, &end, 10);
+    return end == begin || n < 0 ? -1 : n;
+}
+
+std::string trimmed(const std::string& s) {
+    const std::size_t last = s.find_last_not_of(" \t\r\n");
+    if (last == std::string::npos) return "";
+    const std::size_t first = s.find_first_not_of(" \t\r\n");
+    return s.substr(first, last - first + 1);
+}
+
+}  // namespace
+
+SummaryRecorder::SummaryRecorder(const Model& model) : model_(model) {
+    partial_.title = trimmed(model.input.titles.header);
+}
+
+void SummaryRecorder::on_step(double t, const State& s, const Evaluation& e) {
+    ++observed_;
+    last_time_ = t;
+    const PrintRecord r = build_print_record(model_, t, s, e);
+    update(partial_.tension, r.riser_tension, t);
+    update(partial_.axial_load, r.axial_load_g, t);
+    update(partial_.normal_load, r.normal_load_g, t);
+    update(partial_.decel_axial_load, r.decel_axial_load_g, t);
+    update(partial_.decel_normal_load, r.decel_normal_load_g, t);
+    update(partial_.dynamic_pressure, r.dynamic_pressure, t);
+    update(partial_.decel_dynamic_pressure, r.decel_dynamic_pressure, t);
+    update(partial_.alpha, r.angle_of_attack_deg, t);
+    update(partial_.decel_alpha, r.decel_angle_of_attack_deg, t);
+    if (!e.tether.converged) ++partial_.not_converged_observed;
+
+    if (std::isfinite(s.forebody.z) && std::isfinite(s.forebody.x)) {
+        have_last_finite_ = true;
+        last_finite_time_ = t;
+        last_finite_altitude_ = s.forebody.z;
+        last_finite_range_ = s.forebody.x;
+    }
+
+    // Bridle: a change of configuration closes the open interval and, if a
+    // leg is slack now, opens one (leg 1 -> leg 2 directly does both).
+    SlackLeg leg{};
+    const bool slack = slack_leg_of(e.tether.configuration, leg);
+    if (bridle_open_ && (!slack || partial_.bridle_slack.back().leg != leg)) {
+        partial_.bridle_slack.back().end = t;
+        bridle_open_ = false;
+    }
+    if (slack && !bridle_open_) {
+        partial_.bridle_slack.push_back({t, t, leg, false});
+        bridle_open_ = true;
+    }
+
+    const bool riser_slack = e.tether.riser.LT < e.tether.unstretched_length;
+    if (riser_open_ && !riser_slack) {
+        partial_.riser_slack.back().end = t;
+        riser_open_ = false;
+    } else if (!riser_open_ && riser_slack) {
+        partial_.riser_slack.push_back({t, t, false});
+        riser_open_ = true;
+    }
+}
+
+StepObserver SummaryRecorder::observer() {
+    return StepObserver{
+        [this](double t, const State& s, const Evaluation& e) { on_step(t, s, e); }};
+}
+
+RunSummary SummaryRecorder::finish(const RunResult& result, double wall_time_s) const {
+    RunSummary out = partial_;
+    out.run_number = result.run_number;
+    if (bridle_open_) {
+        out.bridle_slack.back().end = last_time_;
+        out.bridle_slack.back().open_at_end = true;
+    }
+    if (riser_open_) {
+        out.riser_slack.back().end = last_time_;
+        out.riser_slack.back().open_at_end = true;
+    }
+
+    // The run lists the first few non-converged calls one by one, then adds
+    // one diagnostic with the total.
+    long listed = 0;
+    bool have_total = false;
+    long total = -1;
+    for (const Diagnostic& d : result.diagnostics) {
+        if (d.code == "bridle-not-converged") ++listed;
+        if (d.code == "bridle-not-converged-count") {
+            have_total = true;
+            total = count_in_message(d.message);
+        }
+    }
+    out.not_converged_all_calls = have_total ? total : listed;
+
+    out.end_reason = result.end_reason;
+    const bool have_final =
+        result.final_block >= 0 && result.final_block < static_cast<int>(result.blocks.size());
+    if (have_final) {
+        const PrintRecord& b = result.blocks[static_cast<std::size_t>(result.final_block)];
+        out.end_time = b.time;
+        out.end_altitude = b.altitude;
+        out.end_range = b.range;
+    } else if (have_last_finite_) {
+        out.end_time = last_finite_time_;
+        out.end_altitude = last_finite_altitude_;
+        out.end_range = last_finite_range_;
+    } else if (!result.blocks.empty()) {
+        out.end_time = result.blocks.back().time;
+        out.end_altitude = result.blocks.back().altitude;
+        out.end_range = result.blocks.back().range;
+    }
+    out.failure_time = 0;
+    if (result.end_reason == EndReason::numerical_failure) {
+        out.failure_time = out.end_time;
+        for (const Diagnostic& d : result.diagnostics)
+            if (d.severity == Diagnostic::Severity::fatal) out.failure_time = d.time;
+    }
+
+    out.steps = result.steps;
+    out.rhs_evaluations = result.rhs_evaluations;
+    out.observed_states = observed_;
+    out.wall_time = wall_time_s;
+    out.diagnostics = result.diagnostics;
+    return out;
+}
+
+StepObserver combine_observers(std::vector<StepObserver> observers) {
+    std::erase_if(observers, [](const StepObserver& o) { return !o.on_step; });
+    return StepObserver{
+        [all = std::move(observers)](double t, const State& s, const Evaluation& e) {
+            for (const StepObserver& o : all) o.on_step(t, s, e);
+        }};
+}
+
+std::string_view end_reason_name(EndReason reason) {
+    switch (reason) {
+        case EndReason::end_time:
+            return "end_time";
+        case EndReason::end_altitude:
+            return "end_altitude";
+        case EndReason::numerical_failure:
+            return "numerical_failure";
+    }
+    return "unknown";
+}
+
+std::string_view slack_leg_name(SlackLeg leg) {
+    return leg == SlackLeg::leg1 ? "LH1" : "LH2";
+}
+
+}  // namespace paraload
