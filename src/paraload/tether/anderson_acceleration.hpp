@@ -64,6 +64,9 @@ class AndersonAcceleration {
         return gx;
     }
 
+    // Forgets the history (the map changed: a new bridle configuration).
+    void reset() { count_ = 0; }
+
   private:
     Eigen::Matrix<double, N, N> df_ = Eigen::Matrix<double, N, N>::Zero();
     Eigen::Matrix<double, N, N> dg_ = Eigen::Matrix<double, N, N>::Zero();

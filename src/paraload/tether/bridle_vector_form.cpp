@@ -41,4 +41,29 @@ PullAngles pull_angles(const BridleLegs& g, const Vector2& w) {
     return a;
 }
 
+BridleChoice choose_configuration(const Bridle& b, double r1, double r2, const BridleLegs& g,
+                                  const PullAngles& pull, const Vector2& end) {
+    if (pull.sin_sig1_plus_phi >= 0. && pull.sin_sig2_minus_phi >= 0.)
+        return {BridleConfiguration::both_legs, false};
+    (void)g;
+    const Vector2 p1(b.attach1_axial, b.attach1_lateral);
+    const Vector2 p2(b.attach2_axial, b.attach2_lateral);
+    // With one leg slack the riser's stretch is |end - P_i| - LH_i - LTR.
+    // On arc i of the lens that is the true stretch and the other side's
+    // is no larger (the arc lies inside the other disc), so the larger of
+    // the two picks the arc; at the lens's other corner both fall short of
+    // the true stretch and the larger is the nearer, and the tension stays
+    // continuous where the choice changes.
+    const double reach1 = (end - p1).norm() - r1;
+    const double reach2 = (end - p2).norm() - r2;
+    const BridleConfiguration c = reach1 >= reach2 ? BridleConfiguration::at_attach_point1
+                                                   : BridleConfiguration::at_attach_point2;
+    // On an arc the point of circle i facing the riser's end is within the
+    // other leg's reach; at the other corner it is not.
+    const Vector2 q1 = p1 + r1 * (end - p1).normalized();
+    const Vector2 q2 = p2 + r2 * (end - p2).normalized();
+    const bool on_an_arc = (q1 - p2).norm() <= r2 || (q2 - p1).norm() <= r1;
+    return {c, !on_an_arc};
+}
+
 }  // namespace paraload

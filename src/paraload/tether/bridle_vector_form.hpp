@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "paraload/case.hpp"
+#include "paraload/tether/bridle_configuration.hpp"
 
 namespace paraload {
 
@@ -43,5 +44,25 @@ struct PullAngles {
     double sin_sig1_plus_phi;   // sin(sigma1 + phi): leg 2's share, eq. 116
 };
 PullAngles pull_angles(const BridleLegs& g, const Vector2& pull);
+
+// Which legs are taut. The confluence point is the point nearest the
+// riser's end of the lens the two legs can reach (the intersection of the
+// discs of radius LH1 about attach point 1 and LH2 about attach point 2): a
+// corner of the lens (both legs taut; inside the cone of the legs, the
+// manual's test -sigma1 <= phi <= sigma2), or a point of circle 1 (leg 2
+// slack: the riser and leg 1 in line from attach point 1, eq. 137) or of
+// circle 2 (leg 1 slack, eq. 138). Outside the cone the slack side is the
+// one that leaves the riser the longer: this is exact on the arcs and keeps
+// the tension continuous where the choice changes. The lens's other corner
+// (the legs taut on the body's side of the line between the attach points)
+// is not in the manual's model: there the same rule is used and
+// `behind_bridle` says so.
+struct BridleChoice {
+    BridleConfiguration configuration;
+    bool behind_bridle;
+};
+BridleChoice choose_configuration(const Bridle& b, double leg1_length, double leg2_length,
+                                  const BridleLegs& g, const PullAngles& pull,
+                                  const Vector2& riser_end);
 
 }  // namespace paraload

@@ -211,6 +211,7 @@ struct MapResult {
     double tension;
     double ks;
     double sin_phi, cos_phi;  // of the pull on the two-leg bridle
+    bool behind_bridle;
 };
 
 MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
@@ -241,12 +242,11 @@ MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& at
     const PullAngles pa = pull_angles(out.legs, pull);
     out.sin_phi = pa.sin_phi;
     out.cos_phi = pa.cos_phi;
-    BridleConfiguration choice = BridleConfiguration::both_legs;
-    if (pa.sin_sig1_plus_phi < 0. || pa.sin_sig2_minus_phi < 0.) {
-        const Vector2 axis = (out.legs.leg1 + out.legs.leg2).normalized();
-        choice = cross(axis, pull) < 0. ? BridleConfiguration::at_attach_point1
-                                        : BridleConfiguration::at_attach_point2;
-    }
+    const Vector2 riser_end = out.legs.confluence + r2.LT * pull;  // forebody axes
+    const BridleChoice bc = choose_configuration(b, b.leg1_length + u[0], b.leg2_length + u[1],
+                                                 out.legs, pa, riser_end);
+    const BridleConfiguration choice = bc.configuration;
+    out.behind_bridle = bc.behind_bridle;
     double kphi = std::numeric_limits<double>::infinity();
     if (!p.rigid_legs) {
         const BridleStiffness st =
@@ -307,6 +307,7 @@ TetherSolution solve_converged(const TetherParams& p, const State& s, const Atti
                                TetherMemory& m, const IterationPolicy& policy) {
     TetherSolution out;
     AndersonAcceleration<N> anderson;
+    BridleConfiguration previous = BridleConfiguration::both_legs;
     Stretch u = Stretch::Zero();
     double tension = 0.;
     MapResult g{};
@@ -315,13 +316,22 @@ TetherSolution solve_converged(const TetherParams& p, const State& s, const Atti
         tension = g.tension;
         out.passes = pass;
         out.line_stiffness = g.ks;
+        if (!g.next.allFinite() || !std::isfinite(g.tension)) {
+            out.converged = false;  // reported by the run as non-finite
+            break;
+        }
         if ((g.next - u).template lpNorm<Eigen::Infinity>() <= policy.stretch_tolerance) break;
         if (pass >= policy.max_passes) {
             out.converged = false;
             break;
         }
+        // A change of configuration changes the map: start the
+        // acceleration afresh from a plain step.
+        if (pass > 1 && m.configuration != previous) anderson.reset();
+        previous = m.configuration;
         u.template head<N>() = anderson.next(u.template head<N>(), g.next.template head<N>());
     }
+    out.behind_bridle = g.behind_bridle;
     finish_bridle_angles(p, m, g.legs);
     riser_angles(g.riser, s, m.ends, p.k, p.listing_angles);
     const RiserForce force =

@@ -18,17 +18,12 @@
 #include "paraload/case.hpp"
 #include "paraload/dynamics/state.hpp"
 #include "paraload/math/constants.hpp"
+#include "paraload/tether/bridle_configuration.hpp"
 #include "paraload/tether/bridle_geometry.hpp"
 #include "paraload/tether/riser_kinematics.hpp"
 #include "paraload/tether/suspension_lines.hpp"
 
 namespace paraload {
-
-enum class BridleConfiguration {
-    both_legs,         // riser at the confluence point (A0BAR, B0BAR)
-    at_attach_point2,  // leg 1 slack: riser + leg 2 from attach point 2
-    at_attach_point1,  // leg 2 slack: riser + leg 1 from attach point 1
-};
 
 struct TetherParams {
     Bridle bridle;
@@ -91,6 +86,10 @@ struct TetherSolution {
     BridleConfiguration configuration = BridleConfiguration::both_legs;
     int passes = 0;
     bool converged = true;
+    // Converged solve only: the riser pulls toward the body's side of the
+    // attach points, where both legs would be taut on the other side of
+    // the line between them, which the manual's bridle does not model.
+    bool behind_bridle = false;
     bool tension_out_of_table = false;  // TENS beyond the KKS table
 };
 
