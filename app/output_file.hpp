@@ -14,7 +14,11 @@ namespace paraload::app {
 class OutputFile {
   public:
     explicit OutputFile(std::string path) : path_(std::move(path)), temp_(path_ + ".tmp") {
-        out_.open(temp_, std::ios::binary | std::ios::trunc);
+        // A device or pipe (/dev/null, /dev/stdout) is written directly.
+        std::error_code ec;
+        const auto st = std::filesystem::status(path_, ec);
+        direct_ = !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st);
+        out_.open(direct_ ? path_ : temp_, std::ios::binary | std::ios::trunc);
         if (!out_) throw std::runtime_error("cannot write " + path_);
     }
     std::ostream& stream() { return out_; }
@@ -22,6 +26,7 @@ class OutputFile {
     // Returns the name the file ended up with.
     std::string finish(bool complete) {
         out_.close();
+        if (direct_) return path_;
         std::error_code ec;
         if (complete) {
             std::filesystem::rename(temp_, path_, ec);
@@ -34,6 +39,7 @@ class OutputFile {
 
   private:
     std::string path_, temp_;
+    bool direct_ = false;
     std::ofstream out_;
 };
 
