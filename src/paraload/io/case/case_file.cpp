@@ -5,6 +5,7 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -918,6 +919,120 @@ class FileReader {
     std::vector<std::pair<int, InputProblem>> problems_;
 };
 
+// Text that toml++ 3.3 cannot read safely (it reaches __builtin_unreachable()
+// on some non-ASCII characters: marzer/tomlplusplus#295), refused before it
+// is parsed: a non-ASCII character outside strings and comments (never valid
+// TOML there), and a line-ending backslash of a multi-line basic string
+// followed by a non-ASCII character.
+struct TextProblem {
+    int line = 0;
+    std::string message;
+};
+
+std::optional<TextProblem> unsafe_text(std::string_view t) {
+    int line = 1;
+    std::size_t line_start = 0;
+    const auto column = [&](std::size_t i) {
+        int c = 1;
+        for (std::size_t k = line_start; k < i; ++k)
+            if ((static_cast<unsigned char>(t[k]) & 0xC0) != 0x80) ++c;
+        return c;
+    };
+    const auto byte = [&](std::size_t k) {
+        return k < t.size() ? static_cast<unsigned>(static_cast<unsigned char>(t[k])) : 0u;
+    };
+    const auto code_point = [&](std::size_t i) {
+        unsigned cp = byte(i);
+        const int extra = cp >= 0xF0 ? 3 : cp >= 0xE0 ? 2 : cp >= 0xC0 ? 1 : 0;
+        cp &= extra == 3 ? 0x07u : extra == 2 ? 0x0Fu : extra == 1 ? 0x1Fu : 0xFFu;
+        for (int k = 1; k <= extra; ++k) cp = (cp << 6) | (byte(i + k) & 0x3Fu);
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "U+%04X", cp);
+        return std::string(buf);
+    };
+    const auto blank = [&](std::size_t k) {
+        return k < t.size() && (t[k] == ' ' || t[k] == '\t' || t[k] == '\r');
+    };
+    enum class In { code, comment, basic, literal, multi_basic, multi_literal };
+    In in = In::code;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
+        if (c == '\n') {
+            ++line;
+            line_start = i + 1;
+            if (in == In::comment || in == In::basic || in == In::literal) in = In::code;
+            continue;
+        }
+        const std::string_view rest = t.substr(i);
+        switch (in) {
+            case In::code:
+                if (c == '#') {
+                    in = In::comment;
+                } else if (rest.starts_with(R"(""")")) {
+                    in = In::multi_basic;
+                    i += 2;
+                } else if (rest.starts_with(R"(''')")) {
+                    in = In::multi_literal;
+                    i += 2;
+                } else if (c == '"') {
+                    in = In::basic;
+                } else if (c == '\'') {
+                    in = In::literal;
+                } else if (byte(i) >= 0x80) {
+                    return TextProblem{
+                        line, "expected valid TOML, found the character " + code_point(i) +
+                                  " outside quotes at column " + std::to_string(column(i)) +
+                                  " (a value with a unit is a string: \"12.36 m²\")"};
+                }
+                break;
+            case In::comment:
+                break;
+            case In::basic:
+            case In::multi_basic:
+                if (c == '\\') {
+                    std::size_t k = i + 1;
+                    while (blank(k)) ++k;
+                    if (in == In::multi_basic && k < t.size() && t[k] == '\n') {
+                        // A line-ending backslash: toml++ skips the blanks and
+                        // line ends after it.
+                        while (blank(k) || (k < t.size() && t[k] == '\n')) ++k;
+                        if (byte(k) >= 0x80) {
+                            return TextProblem{
+                                line,
+                                "expected valid TOML that the TOML library can read, found a "
+                                "line-ending backslash at column " +
+                                    std::to_string(column(i)) + " followed by the character " +
+                                    code_point(k) +
+                                    " (toml++ 3.3 cannot read it: remove the backslash or start "
+                                    "the next line with an ASCII character)"};
+                        }
+                    }
+                    if (i + 1 < t.size() && t[i + 1] != '\n') ++i;  // the escaped character
+                } else if (in == In::basic && c == '"') {
+                    in = In::code;
+                } else if (in == In::multi_basic && rest.starts_with(R"(""")")) {
+                    std::size_t k = i + 3;  // up to two more quotes belong to the string
+                    while (k < t.size() && k < i + 5 && t[k] == '"') ++k;
+                    i = k - 1;
+                    in = In::code;
+                }
+                break;
+            case In::literal:
+                if (c == '\'') in = In::code;
+                break;
+            case In::multi_literal:
+                if (rest.starts_with(R"(''')")) {
+                    std::size_t k = i + 3;
+                    while (k < t.size() && k < i + 5 && t[k] == '\'') ++k;
+                    i = k - 1;
+                    in = In::code;
+                }
+                break;
+        }
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 std::string format_case_problem(const InputProblem& p) {
@@ -935,6 +1050,10 @@ CaseFileError::CaseFileError(std::vector<InputProblem> problems) : InputError(pr
 }
 
 CaseFile parse_case_toml(std::string_view text, const std::string& file_name) {
+    if (const auto bad = unsafe_text(text)) {
+        throw CaseFileError(
+            {InputProblem{file_name, "line " + std::to_string(bad->line), {}, bad->message}});
+    }
     toml::table root;
     try {
         root = toml::parse(text, std::string_view(file_name));
