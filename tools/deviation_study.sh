@@ -10,7 +10,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 peak() {
   "$exe" run "$deck" --csv "$tmp/x.csv" --listing "$tmp/x.lst" "$@" 2>&1 >/dev/null |
-    sed -nE 's/.*peak riser tension ([0-9.]+) N at T = ([0-9.]+) s.*/\1 \2/p'
+    sed -nE 's/.*peak riser tension +([0-9.]+) N at T = ([0-9.]+) s.*/\1 \2/p'
 }
 printf '%-34s %-28s %-28s\n' "switch" "1973 with it flipped" "manual with it flipped"
 read -r t73 tt73 < <(peak --equations 1973)

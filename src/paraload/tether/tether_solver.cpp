@@ -306,20 +306,36 @@ template <int N>
 TetherSolution solve_converged(const TetherParams& p, const State& s, const Attitudes& att,
                                TetherMemory& m, const IterationPolicy& policy) {
     TetherSolution out;
-    AndersonAcceleration<N> anderson;
+    // With elastic suspension lines the plain map is barely contractive or
+    // not at all (the lines' and legs' compliances are counted both in K and
+    // in the geometry): mix by half.
+    AndersonAcceleration<N> anderson(N == 2 ? 1.0 : 0.5);
     BridleConfiguration previous = BridleConfiguration::both_legs;
+    Stretch last_plain = Stretch::Zero();
+    bool accelerated = false;
     Stretch u = Stretch::Zero();
     double tension = 0.;
     MapResult g{};
     for (int pass = 1;; ++pass) {
         g = stretch_map(p, s, att, m, u, tension, out.tension_out_of_table);
-        tension = g.tension;
         out.passes = pass;
         out.line_stiffness = g.ks;
         if (!g.next.allFinite() || !std::isfinite(g.tension)) {
-            out.converged = false;  // reported by the run as non-finite
-            break;
+            // An extrapolated iterate left the geometry (a leg or line
+            // stretched past its triangle): step back to the last plain
+            // image and go on without the acceleration's history. From a
+            // plain image it is a real failure, reported by the run.
+            if (!accelerated || pass >= policy.max_passes) {
+                out.converged = false;
+                break;
+            }
+            u = last_plain;
+            anderson.reset();
+            accelerated = false;
+            continue;
         }
+        tension = g.tension;
+        last_plain = g.next;
         if ((g.next - u).template lpNorm<Eigen::Infinity>() <= policy.stretch_tolerance) break;
         if (pass >= policy.max_passes) {
             out.converged = false;
@@ -330,6 +346,7 @@ TetherSolution solve_converged(const TetherParams& p, const State& s, const Atti
         if (pass > 1 && m.configuration != previous) anderson.reset();
         previous = m.configuration;
         u.template head<N>() = anderson.next(u.template head<N>(), g.next.template head<N>());
+        accelerated = u != g.next;
     }
     out.behind_bridle = g.behind_bridle;
     finish_bridle_angles(p, m, g.legs);
