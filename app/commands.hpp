@@ -20,6 +20,11 @@ struct RunArgs {
     std::string rcs;        // "on" | "off" | empty
     std::vector<std::string> switches;
     bool quiet = false;
+    // Integration (docs/numerics.md): empty / zero = the default for the
+    // equations (rk4 with the 1973 call sequence, dopri5 at 1e-6 otherwise).
+    std::string integrator, rk4_stability;
+    double rtol = 0, atol = 0, max_step = 0;
+    bool stats = false;
 };
 int run_command(const RunArgs& args);
 

@@ -57,6 +57,23 @@ void add_run_options(CLI::App* cmd, RunArgs& run) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->check(CLI::Validator(check_switch, "NAME=on|off"));
     cmd->add_flag("--quiet,-q", run.quiet, "Print no summary on standard error");
+    cmd->add_option("--integrator", run.integrator,
+                    "rk4: fixed step DT1/DT2 (the default, and the only one, with the 1973 call "
+                    "sequence); dopri5: adaptive Dormand-Prince 5(4) with located events (the "
+                    "default under the manual equations); docs/numerics.md")
+        ->check(CLI::IsMember({"rk4", "dopri5"}));
+    cmd->add_option("--rtol", run.rtol, "dopri5: relative tolerance (default 1e-6)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--atol", run.atol, "dopri5: absolute tolerance (default 1e-6)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--max-step", run.max_step, "dopri5: largest step [s] (default 1)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--rk4-stability", run.rk4_stability,
+                    "rk4: what to do when DT is beyond RK4's stability limit for the riser: "
+                    "stop (default; the run stops naming the time and a stable DT), warn, off")
+        ->check(CLI::IsMember({"stop", "warn", "off"}));
+    cmd->add_flag("--stats", run.stats,
+                  "Print steps, evaluations, rejected steps, events and wall time of each run");
 }
 
 }  // namespace
@@ -103,6 +120,9 @@ int main(int argc, char** argv) {
     } catch (const paraload::InputError& e) {
         std::cerr << e.what() << '\n';
         return kExitBadInput;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "paraload run: " << e.what() << '\n';
+        return kExitUsage;
     } catch (const paraload::PlotError& e) {
         std::cerr << "paraload: " << e.what() << '\n';
         return kExitInternal;

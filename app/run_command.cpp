@@ -73,6 +73,37 @@ ModelOptions options_for(const CaseRun& run, const RunArgs& a) {
     return o;
 }
 
+IntegratorSettings integrator_for(const ModelOptions& o, const RunArgs& a) {
+    IntegratorSettings s = default_integrator(o);
+    if (!a.integrator.empty()) {
+        const IntegratorSettings defaults = *parse_method(a.integrator) == IntegrationMethod::rk4
+                                                ? IntegratorSettings::rk4()
+                                                : IntegratorSettings::dopri5(1e-6, 1e-6);
+        s = defaults;
+    }
+    if (a.rtol > 0) s.rtol = a.rtol;
+    if (a.atol > 0) s.atol = a.atol;
+    if (a.max_step > 0) s.max_step = a.max_step;
+    if (a.rk4_stability == "warn") s.rk4_stability = IntegratorSettings::Rk4Stability::warn;
+    if (a.rk4_stability == "off") s.rk4_stability = IntegratorSettings::Rk4Stability::off;
+    if (a.rk4_stability == "stop") s.rk4_stability = IntegratorSettings::Rk4Stability::stop;
+    if (auto problem = integrator_problem(s, o)) throw std::invalid_argument(*problem);
+    return s;
+}
+
+void print_stats(std::ostream& out, int run, const RunResult& r) {
+    const IntegratorStats& s = r.stats;
+    out << "run " << run << " stats: " << method_name(s.method) << ", " << s.accepted_steps
+        << " steps (" << s.rejected_steps << " rejected, from " << s.smallest_step << " to "
+        << s.largest_step << " s), " << s.evaluations << " evaluations (" << s.step_evaluations
+        << " steps, " << s.event_evaluations << " events, " << s.peak_evaluations << " peak, "
+        << s.print_evaluations << " printing), " << s.events << " events, " << s.wall_time
+        << " s wall time\n";
+    for (const Event& e : r.events)
+        out << "  event at T = " << e.time << " s: " << event_kind_name(e.kind) << ": "
+            << e.description << (e.located ? "" : " (to one step)") << '\n';
+}
+
 std::string pick(const std::string& from_command_line, const std::string& from_case) {
     return from_command_line.empty() ? from_case : from_command_line;
 }
@@ -102,12 +133,13 @@ int run_command(const RunArgs& a) {
     for (const CaseRun& run : job.runs) {
         ++run_number;
         const Model model = build_model(run.input, options_for(run, a));
+        const IntegratorSettings integrator = integrator_for(model.options, a);
         equations.emplace_back(equation_set_name(model.options.equations));
         SummaryRecorder recorder(model);
         progress.begin_run(run_number, model.input.run.end_time);
         const StepObserver observer = combine_observers({recorder.observer(), progress.observer()});
         const auto start = std::chrono::steady_clock::now();
-        const RunResult result = run_case(model, run_number, &observer);
+        const RunResult result = run_case(model, run_number, integrator, &observer);
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress.finish();
@@ -116,6 +148,7 @@ int run_command(const RunArgs& a) {
         write_listing(list_out, model.input, result);
         if (csv) write_csv_rows(csv->stream(), result);
         if (!a.quiet) print_summary(std::cerr, summaries.back());
+        if (a.stats) print_stats(std::cerr, run_number, result);
         for (const Diagnostic& d : result.diagnostics) {
             if (d.severity != Diagnostic::Severity::fatal) continue;
             std::cerr << job.name << ": run " << run_number << ": " << d.message << '\n';

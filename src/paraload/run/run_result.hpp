@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "paraload/integrate/events.hpp"
+#include "paraload/integrate/integrator_settings.hpp"
 #include "paraload/run/print_record.hpp"
 
 namespace paraload {
@@ -36,9 +38,16 @@ struct RunResult {
     std::vector<Diagnostic> diagnostics;
     long steps = 0;
     long rhs_evaluations = 0;
-    // Peak riser tension over every step (not only the printed blocks).
+    // Peak riser tension over every step (not only the printed blocks);
+    // under dopri5 each maximum that may be the peak is located on the
+    // dense output.
     double peak_tension = 0;       // [N]
     double peak_tension_time = 0;  // [s]
+    // The discontinuities met, in time order (integrate/events.hpp).
+    std::vector<Event> events;
+    // The integrator's work (steps, rejections, evaluations by purpose,
+    // wall time); stats.evaluations == rhs_evaluations.
+    IntegratorStats stats;
 };
 
 }  // namespace paraload

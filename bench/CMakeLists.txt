@@ -1,0 +1,20 @@
+# Benchmarks (Google Benchmark; not part of the test run) and the
+# convergence study of docs/numerics.md. Built with -DPARALOAD_BENCH=ON.
+find_package(benchmark REQUIRED)
+
+add_executable(paraload_bench paraload_bench.cpp)
+target_link_libraries(paraload_bench PRIVATE paraload_core benchmark::benchmark)
+target_compile_definitions(paraload_bench PRIVATE
+  PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
+
+add_executable(convergence_study ${CMAKE_SOURCE_DIR}/tools/convergence_study.cpp)
+target_link_libraries(convergence_study PRIVATE paraload_core)
+
+# A probe of an L-stable method on the descent (docs/numerics.md). Odeint's
+# rosenbrock4 needs Boost 1.74's uBLAS, which compiles as C++17 only; the
+# model is reached through a C++20 object file.
+add_library(rosenbrock_probe_rhs OBJECT rosenbrock_probe_rhs.cpp)
+target_link_libraries(rosenbrock_probe_rhs PRIVATE paraload_core)
+add_executable(rosenbrock_probe rosenbrock_probe.cpp $<TARGET_OBJECTS:rosenbrock_probe_rhs>)
+set_target_properties(rosenbrock_probe PROPERTIES CXX_STANDARD 17)
+target_link_libraries(rosenbrock_probe PRIVATE paraload_core Boost::headers)

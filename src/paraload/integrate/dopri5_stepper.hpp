@@ -1,0 +1,154 @@
+// Dormand-Prince 5(4) steps with error control and dense output.
+//
+// The tableau, the embedded error estimate and the continuous extension
+// (Hairer, Norsett & Wanner, Solving ODEs I, II.5-II.6) are Boost.Odeint's
+// `runge_kutta_dopri5`. The loop around it is paraload's, because the run
+// needs what Odeint's controlled and dense-output steppers do not give: a
+// step that ends exactly at a given time (a table breakpoint, a located
+// event, TTT) without a long step behind it, the count of rejected steps,
+// and an error norm that treats positions (measured from an arbitrary
+// origin) and rates differently. The step-size controller is Hairer's
+// DOPRI5 PI controller (safety 0.9, factors 0.2-10) with the RMS norm its
+// constants were tuned for, and beta = 0.08, the upper end of the range
+// Hairer suggests: on the descent the step is held by the stability of a
+// damped swing mode (docs/numerics.md), where beta = 0.04 rejects one step
+// in five and 0.08 one in a hundred.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include "paraload/integrate/state_vector.hpp"
+
+namespace paraload {
+
+class Dopri5Stepper {
+  public:
+    Dopri5Stepper(double rtol, double atol) : rtol_(rtol), atol_(atol) {}
+
+    // The tolerance of component i (positions and angles: 0-5; rates: 6-11).
+    double scale(std::size_t i, double a, double b) const {
+        return i < 6 ? atol_ : atol_ + rtol_ * std::max(std::fabs(a), std::fabs(b));
+    }
+
+    // RMS over components of v_i / scale_i, the scale taken at x and y.
+    double norm(const StateVector& v, const StateVector& x, const StateVector& y) const {
+        double sum = 0;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const double r = v[i] / scale(i, x[i], y[i]);
+            sum += r * r;
+        }
+        return std::sqrt(sum / static_cast<double>(v.size()));
+    }
+
+    // One trial step of size h from (t, x) with dx/dt = dxdt there. Six
+    // evaluations of `system(x, dxdt, t)`; the last is at (t + h, x_new)
+    // (first same as last), so dxdt_new is the derivative there. Returns
+    // the error norm: <= 1 means the step meets the tolerances (a
+    // non-finite result returns infinity). The dense output then covers
+    // [t, t + h] until the next try_step.
+    template <typename System>
+    double try_step(System& system, const StateVector& x, const StateVector& dxdt, double t,
+                    double h, StateVector& x_new, StateVector& dxdt_new) {
+        StateVector err{};
+        stepper_.do_step(std::ref(system), x, dxdt, t, x_new, dxdt_new, h, err);
+        t_old_ = t;
+        t_new_ = t + h;
+        x_old_ = x;
+        d_old_ = dxdt;
+        x_new_ = x_new;
+        d_new_ = dxdt_new;
+        for (std::size_t i = 0; i < x_new.size(); ++i)
+            if (!std::isfinite(x_new[i]) || !std::isfinite(dxdt_new[i]) || !std::isfinite(err[i]))
+                return HUGE_VAL;
+        return norm(err, x, x_new);
+    }
+
+    // The state at time tau within the last step tried (4th-order
+    // continuous extension; exact at both ends).
+    StateVector state_at(double tau) const {
+        if (tau == t_new_) return x_new_;
+        if (tau == t_old_) return x_old_;
+        StateVector out{};
+        stepper_.calc_state(tau, out, x_old_, d_old_, t_old_, x_new_, d_new_, t_new_);
+        return out;
+    }
+    double step_start() const { return t_old_; }
+    double step_end() const { return t_new_; }
+
+    // The last step's continuous extension (Odeint's is a quintic in theta)
+    // stored by its values at theta = 0, 1/5, ..., 1, so that it outlives
+    // the next try_step; reproduces state_at() to rounding.
+    struct Segment {
+        double t0 = 0, t1 = 0;
+        std::array<StateVector, 6> nodes{};
+        StateVector at(double t) const {
+            const double u = (t - t0) / (t1 - t0);
+            // Lagrange weights on the six equally spaced nodes
+            double w[6];
+            for (int i = 0; i < 6; ++i) {
+                double num = 1., den = 1.;
+                for (int j = 0; j < 6; ++j) {
+                    if (j == i) continue;
+                    num *= u - 0.2 * j;
+                    den *= 0.2 * (i - j);
+                }
+                w[i] = num / den;
+            }
+            StateVector x{};
+            for (std::size_t k = 0; k < x.size(); ++k)
+                for (int i = 0; i < 6; ++i) x[k] += w[i] * nodes[static_cast<std::size_t>(i)][k];
+            return x;
+        }
+    };
+    Segment segment() const {
+        Segment s;
+        s.t0 = t_old_;
+        s.t1 = t_new_;
+        for (int i = 1; i < 5; ++i)
+            s.nodes[static_cast<std::size_t>(i)] = state_at(t_old_ + 0.2 * i * (t_new_ - t_old_));
+        s.nodes[0] = x_old_;
+        s.nodes[5] = x_new_;
+        return s;
+    }
+
+    // The next step size after an accepted step of size h with error norm err.
+    double after_accept(double h, double err) {
+        const double fac11 = std::pow(std::max(err, 1e-16), kExpo1);
+        double fac = fac11 / std::pow(facold_, kBeta);
+        fac = std::max(1. / kFac2, std::min(1. / kFac1, fac / kSafe));
+        double next = h / fac;
+        if (last_rejected_) next = std::min(next, h);
+        facold_ = std::max(err, 1e-4);
+        last_rejected_ = false;
+        return next;
+    }
+    // The next trial size after a rejected step (err > 1, or infinite).
+    double after_reject(double h, double err) {
+        last_rejected_ = true;
+        if (!std::isfinite(err)) return 0.25 * h;
+        const double fac11 = std::pow(err, kExpo1);
+        return h / std::min(1. / kFac1, fac11 / kSafe);
+    }
+    // After a discontinuity: forget the controller's memory.
+    void restart() {
+        facold_ = 1e-4;
+        last_rejected_ = false;
+    }
+
+  private:
+    static constexpr double kSafe = 0.9, kFac1 = 0.2, kFac2 = 10., kBeta = 0.08;
+    static constexpr double kExpo1 = 0.2 - kBeta * 0.75;
+    double rtol_, atol_;
+    double facold_ = 1e-4;
+    bool last_rejected_ = false;
+    boost::numeric::odeint::runge_kutta_dopri5<StateVector> stepper_;
+    double t_old_ = 0, t_new_ = 0;
+    StateVector x_old_{}, d_old_{}, x_new_{}, d_new_{};
+};
+
+}  // namespace paraload
