@@ -1,5 +1,7 @@
 #include "paraload/io/case/case_file.hpp"
 
+#include "paraload/io/read_input_file.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -1070,18 +1072,12 @@ CaseFile parse_case_toml(std::string_view text, const std::string& file_name) {
 }
 
 CaseFile read_case_file(const std::string& path) {
-    const auto refuse = [&](const std::string& found) {
+    std::string why;
+    const auto text = read_input_file(path, why);
+    if (!text)
         throw CaseFileError(
-            {InputProblem{path, {}, {}, "expected a readable case file, found " + found}});
-    };
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) refuse("a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) refuse(std::string("that it cannot be opened (") + std::strerror(errno) + ")");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) refuse("that it cannot be read");
-    return parse_case_toml(text.str(), path);
+            {InputProblem{path, {}, {}, "expected a readable case file, found " + why}});
+    return parse_case_toml(*text, path);
 }
 
 }  // namespace paraload

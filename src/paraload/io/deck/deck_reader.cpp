@@ -1,5 +1,7 @@
 #include "paraload/io/deck/deck_reader.hpp"
 
+#include "paraload/io/read_input_file.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <climits>
@@ -582,18 +584,12 @@ Deck parse_deck(std::string_view text, const std::string& file_name) {
 }
 
 Deck read_deck_file(const std::string& path) {
-    const auto refuse = [&](const std::string& found) {
+    std::string why;
+    const auto text = read_input_file(path, why);
+    if (!text)
         throw InputError(
-            {InputProblem{path, {}, {}, "expected a readable deck file, found " + found}});
-    };
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) refuse("a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) refuse(std::string("that it cannot be opened (") + std::strerror(errno) + ")");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) refuse("that it cannot be read");
-    return parse_deck(text.str(), path);
+            {InputProblem{path, {}, {}, "expected a readable deck file, found " + why}});
+    return parse_deck(*text, path);
 }
 
 }  // namespace paraload
