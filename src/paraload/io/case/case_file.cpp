@@ -3,6 +3,7 @@
 #include "paraload/io/read_input_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <climits>
@@ -955,6 +956,10 @@ std::optional<TextProblem> unsafe_text(std::string_view t) {
     const auto blank = [&](std::size_t k) {
         return k < t.size() && (t[k] == ' ' || t[k] == '\t' || t[k] == '\r');
     };
+    const auto glued = [](char p) {
+        return std::isalnum(static_cast<unsigned char>(p)) || p == '_' || p == '+' || p == '-' ||
+               p == '.';
+    };
     enum class In { code, comment, basic, literal, multi_basic, multi_literal };
     In in = In::code;
     for (std::size_t i = 0; i < t.size(); ++i) {
@@ -976,6 +981,11 @@ std::optional<TextProblem> unsafe_text(std::string_view t) {
                 } else if (rest.starts_with(R"(''')")) {
                     in = In::multi_literal;
                     i += 2;
+                } else if ((c == '"' || c == '\'') && i > line_start && glued(t[i - 1])) {
+                    // A quote right after a bare value's character (12.36"m²")
+                    // does not start a string for toml++: it reads the value
+                    // on to the next terminator, quotes included, so what
+                    // follows is checked as bare text.
                 } else if (c == '"') {
                     in = In::basic;
                 } else if (c == '\'') {
@@ -994,6 +1004,18 @@ std::optional<TextProblem> unsafe_text(std::string_view t) {
                 if (c == '\\') {
                     std::size_t k = i + 1;
                     while (blank(k)) ++k;
+                    if (byte(k) >= 0x80) {
+                        // A backslash (and blanks), then a non-ASCII character:
+                        // toml++ 3.3 skips whitespace after the backslash and
+                        // asks whether that character is whitespace.
+                        return TextProblem{
+                            line,
+                            "expected valid TOML that the TOML library can read, found a "
+                            "backslash at column " +
+                                std::to_string(column(i)) + " followed by the character " +
+                                code_point(k) +
+                                " (toml++ 3.3 cannot read it: remove the backslash)"};
+                    }
                     if (in == In::multi_basic && k < t.size() && t[k] == '\n') {
                         // A line-ending backslash: toml++ skips the blanks and
                         // line ends after it.
