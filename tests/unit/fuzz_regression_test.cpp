@@ -46,6 +46,12 @@ struct Expected {
 // deck/ and case/ files, by path under tests/regressions/.
 const std::map<std::string, Expected>& expected_reads() {
     static const std::map<std::string, Expected> m = {
+        // T = 1e16 s, DT1 = DT2 = 0.025 s: below T's resolution (2 s), so the
+        // 1973 sequence's T += DT/2 never moves (every block prints T = 1e16
+        // while the state goes on; the run ends only by altitude) and the
+        // manual sequence's T moves in 2 s jumps. Found designing fuzz_run's
+        // stall check, not by the fuzzer: the reader should refuse it.
+        {"deck/dt_below_time_resolution.deck", {true, {"card 156:field DT1"}}},
         // toml++ 3.3.0's internal assumptions broken (harmless in the packaged
         // library): refused by toml++ at the right line.
         {"case/toml_assume_array_value.toml",

@@ -1,9 +1,11 @@
 #include "paraload/io/case_validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <utility>
 
 namespace paraload {
 
@@ -231,8 +233,18 @@ std::vector<InputProblem> validate_case(const Case& c) {
     // Run control.
     const auto& run = c.run;
     const bool t_ok = k.finite("T", run.start_time);
-    k.positive("DT1", run.step1);
-    k.positive("DT2", run.step2);
+    // The time advances by DT/2 per half step (as the listing does): a step
+    // below the resolution of the run's times would leave T standing still.
+    const double latest = std::max(std::fabs(run.start_time), std::fabs(run.end_time));
+    for (const auto& [field, dt] : {std::pair{"DT1", run.step1}, std::pair{"DT2", run.step2}}) {
+        if (!k.positive(field, dt)) continue;
+        if (std::isfinite(latest) && !(latest + dt / 2 > latest) && latest > 0) {
+            k.add(field,
+                  "expected a step that advances the time (T + DT/2 > T up to |T|, |TTT| = " +
+                      fmt(latest) + " s), found " + fmt(dt) +
+                      ", below the resolution of the run's times");
+        }
+    }
     k.steps("DTP1", run.print_every1);
     k.steps("DTP2", run.print_every2);
     k.finite("TDTC", run.step_switch_time);
