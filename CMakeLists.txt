@@ -12,6 +12,7 @@ endif()
 option(PARALOAD_WERROR "Treat warnings as errors" ON)
 option(PARALOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PARALOAD_BENCH "Build the Google Benchmark targets" OFF)
+option(PARALOAD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; fuzz/README.md)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(PARALOAD_WERROR)
@@ -59,4 +60,8 @@ add_subdirectory(tests)
 
 if(PARALOAD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(PARALOAD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

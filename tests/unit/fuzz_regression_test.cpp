@@ -71,6 +71,8 @@ const std::map<std::string, Expected>& expected_reads() {
          {true, {"toml_unreachable_quote_after_number.toml:line 7", "U+00B2"}}},
         {"case/toml_unreachable_escaped_character.toml",
          {true, {"toml_unreachable_escaped_character.toml:line 7", "U+00A7"}}},
+        {"case/toml_unreachable_triple_quote_after_number.toml",
+         {true, {"toml_unreachable_triple_quote_after_number.toml:line 7", "U+00B2"}}},
         {"case/toml_unreachable_line_continuation.toml",
          {true,
           {"toml_unreachable_line_continuation.toml:line 6", "found a line-ending backslash",

@@ -111,6 +111,7 @@ class Diagnostics {
         }
         if (!e.tether.converged) {
             ++not_converged_;
+            last_not_converged_ = t;
             if (not_converged_ <= kDetailed) {
                 std::ostringstream o;
                 o.precision(6);
@@ -128,7 +129,7 @@ class Diagnostics {
 
     void finish() {
         if (not_converged_ > kDetailed) {
-            add(Diagnostic::Severity::warning, last_time_, "bridle-not-converged-count",
+            add(Diagnostic::Severity::warning, last_not_converged_, "bridle-not-converged-count",
                 "bridle iteration did not converge at " + std::to_string(not_converged_) +
                     " calls in all (the first " + std::to_string(kDetailed) + " listed)");
         }
@@ -139,7 +140,6 @@ class Diagnostics {
   private:
     static constexpr long kDetailed = 20;
     void add(Diagnostic::Severity s, double t, const char* code, std::string message) {
-        last_time_ = t;
         result_.diagnostics.push_back(
             {s, t, static_cast<int>(result_.blocks.size()), code, std::move(message)});
     }
@@ -147,7 +147,7 @@ class Diagnostics {
     const Model& model_;
     unsigned reported_ranges_ = 0;
     long not_converged_ = 0;
-    double last_time_ = 0;
+    double last_not_converged_ = 0;  // time of the last failed iteration
 };
 
 // The two call sequences behind one interface.

@@ -975,17 +975,17 @@ std::optional<TextProblem> unsafe_text(std::string_view t) {
             case In::code:
                 if (c == '#') {
                     in = In::comment;
+                } else if ((c == '"' || c == '\'') && i > line_start && glued(t[i - 1])) {
+                    // A quote (or three) right after a bare value's character (12.36"m²")
+                    // does not start a string for toml++: it reads the value
+                    // on to the next terminator, quotes included, so what
+                    // follows is checked as bare text.
                 } else if (rest.starts_with(R"(""")")) {
                     in = In::multi_basic;
                     i += 2;
                 } else if (rest.starts_with(R"(''')")) {
                     in = In::multi_literal;
                     i += 2;
-                } else if ((c == '"' || c == '\'') && i > line_start && glued(t[i - 1])) {
-                    // A quote right after a bare value's character (12.36"m²")
-                    // does not start a string for toml++: it reads the value
-                    // on to the next terminator, quotes included, so what
-                    // follows is checked as bare text.
                 } else if (c == '"') {
                     in = In::basic;
                 } else if (c == '\'') {
