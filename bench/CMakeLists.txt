@@ -18,3 +18,9 @@ target_link_libraries(rosenbrock_probe_rhs PRIVATE paraload_core)
 add_executable(rosenbrock_probe rosenbrock_probe.cpp $<TARGET_OBJECTS:rosenbrock_probe_rhs>)
 set_target_properties(rosenbrock_probe PROPERTIES CXX_STANDARD 17)
 target_link_libraries(rosenbrock_probe PRIVATE paraload_core Boost::headers)
+
+# The right-hand side under callgrind, and the bridle passes over a run.
+add_executable(rhs_profile rhs_profile.cpp)
+target_link_libraries(rhs_profile PRIVATE paraload_core)
+target_compile_definitions(rhs_profile PRIVATE
+  PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
