@@ -60,7 +60,7 @@ bool outside_table(const Table1D& t, double x) {
 // formed inside the iteration.
 struct MapResult {
     Stretch next;
-    RiserKinematics riser;  // A, B, LT and rates (angles filled at the end)
+    RiserKinematics riser;  // A, B, LT (rates and angles filled at the end)
     BridleLegs legs;
     double tension;
     double ks;
@@ -71,13 +71,15 @@ struct MapResult {
     double share1, share2;  // each leg's tension per unit riser tension
 };
 
-MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
-                      const Stretch& u, double tension_guess, bool constant_line_stiffness,
-                      bool& out_of_table) {
+// Writes every member of `out` (a pass's result, reused from pass to pass).
+void stretch_map(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
+                 const Stretch& u, double tension_guess, bool constant_line_stiffness,
+                 bool& out_of_table, MapResult& out) {
     const Bridle& b = p.bridle;
     const SuspensionLines& sl = p.suspension;
-    MapResult out{};
     out.next = Stretch::Zero();
+    out.legs_stretch = false;
+    out.share1 = out.share2 = 0.;
     out.legs = bridle_legs(b, b.leg1_length + u[0], b.leg2_length + u[1]);
     if (p.elastic_suspension) {
         m.suspension =
@@ -94,7 +96,7 @@ MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& at
     RiserEnds two_leg = m.ends;
     two_leg.ABAR = out.legs.confluence.x();
     two_leg.BBAR = out.legs.confluence.y();
-    const RiserKinematics r2 = riser_vector(s, att, two_leg);
+    const RiserKinematics r2 = riser_position(s, att, two_leg);
     const Vector2 pull((r2.A * att.cos_pitch + r2.B * att.sin_pitch) / r2.LT,
                        (-r2.A * att.sin_pitch + r2.B * att.cos_pitch) / r2.LT);
     const PullAngles pa = pull_angles(out.legs, pull);
@@ -117,7 +119,7 @@ MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& at
     m.bridle.A0BAR = out.legs.confluence.x();
     m.bridle.B0BAR = out.legs.confluence.y();
     apply_configuration(p, m, choice, p.line_stiffness.y.front(), kphi);
-    out.riser = choice == BridleConfiguration::both_legs ? r2 : riser_vector(s, att, m.ends);
+    out.riser = choice == BridleConfiguration::both_legs ? r2 : riser_position(s, att, m.ends);
     if (constant_line_stiffness) {
         out.ks = p.line_stiffness.y.front();
         out.tension = out.riser.LT < m.unstretched_length
@@ -145,7 +147,6 @@ MapResult stretch_map(const TetherParams& p, const State& s, const Attitudes& at
         out.next[2] = d.line1;
         out.next[3] = d.line2;
     }
-    return out;
 }
 
 // The printed angles of the converged bridle (NU, SIG1, SIG2 and, with a
@@ -195,7 +196,7 @@ MapResult iterate(const TetherParams& p, const State& s, const Attitudes& att, T
     const bool constant_ks = is_constant(p.line_stiffness);
     out.converged = true;
     for (int pass = 1;; ++pass) {
-        g = stretch_map(p, s, att, m, u, tension, constant_ks, out.tension_out_of_table);
+        stretch_map(p, s, att, m, u, tension, constant_ks, out.tension_out_of_table, g);
         out.passes = pass;
         out.line_stiffness = g.ks;
         if (!g.next.allFinite() || !std::isfinite(g.tension)) {
@@ -264,6 +265,7 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         out.passes += spent;
     }
     finish_bridle_angles(p, m, g.legs);
+    riser_rates(g.riser, s, att, m.ends);
     riser_angles(g.riser, s, m.ends, p.k, p.listing_angles);
     const RiserForce force =
         riser_force(g.riser.LT, m.unstretched_length, g.riser.LTD, m.stiffness, p.damping);

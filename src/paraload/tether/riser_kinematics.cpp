@@ -4,20 +4,33 @@
 
 namespace paraload {
 
-RiserKinematics riser_vector(const State& s, const Attitudes& a, const RiserEnds& e) {
+RiserKinematics riser_position(const State& s, const Attitudes& a, const RiserEnds& e) {
     const BodyState& f = s.forebody;
     const BodyState& d = s.decelerator;
     const double sth = a.sin_pitch, cth = a.cos_pitch;
     const double sthp = a.sin_decel_pitch, cthp = a.cos_decel_pitch;
-    RiserKinematics r;
+    RiserKinematics r{};
     r.A = d.x + e.APBAR * cthp - e.BPBAR * sthp - f.x - e.ABAR * cth + e.BBAR * sth;
     r.B = d.z + e.APBAR * sthp + e.BPBAR * cthp - f.z - e.ABAR * sth - e.BBAR * cth;
+    r.LT = std::sqrt(r.A * r.A + r.B * r.B);
+    return r;
+}
+
+void riser_rates(RiserKinematics& r, const State& s, const Attitudes& a, const RiserEnds& e) {
+    const BodyState& f = s.forebody;
+    const BodyState& d = s.decelerator;
+    const double sth = a.sin_pitch, cth = a.cos_pitch;
+    const double sthp = a.sin_decel_pitch, cthp = a.cos_decel_pitch;
     r.AD = d.x_rate - e.APBAR * d.pitch_rate * sthp - e.BPBAR * d.pitch_rate * cthp - f.x_rate +
            e.ABAR * f.pitch_rate * sth + e.BBAR * f.pitch_rate * cth;
     r.BD = d.z_rate + e.APBAR * d.pitch_rate * cthp - e.BPBAR * d.pitch_rate * sthp - f.z_rate -
            e.ABAR * f.pitch_rate * cth + e.BBAR * f.pitch_rate * sth;
-    r.LT = std::sqrt(r.A * r.A + r.B * r.B);
     r.LTD = (r.A * r.AD + r.B * r.BD) / r.LT;
+}
+
+RiserKinematics riser_vector(const State& s, const Attitudes& a, const RiserEnds& e) {
+    RiserKinematics r = riser_position(s, a, e);
+    riser_rates(r, s, a, e);
     return r;
 }
 

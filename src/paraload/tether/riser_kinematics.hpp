@@ -39,6 +39,10 @@ RiserKinematics riser_kinematics(const State& s, const Attitudes& att, const Ris
 // The parts: the riser's components, length and their rates only (no
 // angles; what the converged bridle solve iterates on), and the angles.
 RiserKinematics riser_vector(const State& s, const Attitudes& att, const RiserEnds& ends);
+// riser_vector() in two: A, B, LT only (the bridle's fixed point needs no
+// rates), then AD, BD, LTD for the riser found.
+RiserKinematics riser_position(const State& s, const Attitudes& att, const RiserEnds& ends);
+void riser_rates(RiserKinematics& r, const State& s, const Attitudes& att, const RiserEnds& ends);
 void riser_angles(RiserKinematics& r, const State& s, const RiserEnds& ends,
                   const AngleConstants& k, bool listing_angles);
 
