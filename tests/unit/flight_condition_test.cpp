@@ -31,7 +31,7 @@ TEST(FlightCondition, SampleForebodyAtTimeZero) {
         const FlightCondition f = flight_condition(body(90 * d, -76 * d, kV), 0.0, kRho, kSound,
                                                    AngleConstants::listing_1973(), true);
         EXPECT_NEAR(f.alpha / d, 166.00, 0.005);
-        EXPECT_NEAR(f.flight_path / d, -76.0, 1e-9);
+        EXPECT_NEAR(flight_path_angle(body(90 * d, -76 * d, kV)) / d, -76.0, 1e-9);
         EXPECT_NEAR(f.dynamic_pressure, q, 1e-9 * q);
         EXPECT_NEAR(f.dynamic_pressure, 11474.40, 0.01);
         EXPECT_NEAR(f.speed, kV, 1e-12);
@@ -72,7 +72,6 @@ TEST(FlightCondition, GustChangesAirspeedAndAlphaButNotVOrGamma) {
     const FlightCondition calm = flight_condition(b, 0.0, kRho, kSound, k, false);
     const FlightCondition gust = flight_condition(b, 20.0, kRho, kSound, k, false);
     EXPECT_EQ(gust.speed, calm.speed);
-    EXPECT_EQ(gust.flight_path, calm.flight_path);
     // XD = 187.452 cos(-76 deg) = 45.349; XD - VG = 25.349; ZD = -181.884.
     const double u = b.x_rate - 20.0;
     const double w = std::hypot(u, b.z_rate);
@@ -95,8 +94,24 @@ TEST(FlightCondition, ZeroSpeedIsFinite) {
         EXPECT_EQ(f.airspeed, 0.0);
         EXPECT_EQ(f.mach, 0.0);
         EXPECT_EQ(f.dynamic_pressure, 0.0);
-        EXPECT_TRUE(std::isfinite(f.flight_path));
+        EXPECT_TRUE(std::isfinite(flight_path_angle(b)));
         EXPECT_TRUE(std::isfinite(f.alpha));
+    }
+}
+
+}  // namespace
+}  // namespace paraload
+
+namespace paraload {
+namespace {
+
+TEST(FlightCondition, FlightPathAngleIsTheInertialVelocitysDirection) {
+    // GAM, formed for the printout only: atan2(ZD, XD) exactly, as SUBR
+    // formed it at every call, whatever the gust.
+    for (const double gamma : {-76., 0., 30., 179., -179.}) {
+        const BodyState b = body(0.1, gamma * std::numbers::pi / 180., kV);
+        EXPECT_EQ(flight_path_angle(b), std::atan2(b.z_rate, b.x_rate)) << gamma;
+        EXPECT_NEAR(flight_path_angle(b), gamma * std::numbers::pi / 180., 1e-14);
     }
 }
 

@@ -13,7 +13,6 @@ FlightCondition flight_condition(const BodyState& b, double vg, double rho, doub
     f.airspeed = std::sqrt(w2);
     f.mach = f.airspeed / vs;
     f.dynamic_pressure = .5 * rho * w2;
-    f.flight_path = std::atan2(b.z_rate, b.x_rate);
     const double wind = std::atan2(b.z_rate, u);
     if (listing_angles) {
         const double ang = wind < 0.0 ? wind + k.two_pi_wind : wind;

@@ -1,6 +1,8 @@
 // Each body's speed, the relative wind with the gust, Mach number, dynamic
-// pressure, flight-path angle and angle of attack (SUBR).
+// pressure and angle of attack (SUBR), and its flight-path angle.
 #pragma once
+
+#include <cmath>
 
 #include "paraload/dynamics/state.hpp"
 #include "paraload/math/constants.hpp"
@@ -12,7 +14,6 @@ struct FlightCondition {
     double airspeed;          // relative to the air moving at the gust VG [m/s]
     double mach;              // AM
     double dynamic_pressure;  // DYPR [N/m^2]
-    double flight_path;       // GAM = atan2(ZD, XD) [rad]
     double alpha;             // ALP: pitch minus the relative wind's angle [rad]
 };
 
@@ -22,5 +23,11 @@ struct FlightCondition {
 FlightCondition flight_condition(const BodyState& b, double gust, double density,
                                  double speed_of_sound, const AngleConstants& k,
                                  bool listing_angles);
+
+// GAM = atan2(ZD, XD) [rad]: printed only, so formed where a row is built
+// (build_print_record), not at every evaluation.
+inline double flight_path_angle(const BodyState& b) {
+    return std::atan2(b.z_rate, b.x_rate);
+}
 
 }  // namespace paraload

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "paraload/dynamics/flight_condition.hpp"
 #include "paraload/math/constants.hpp"
 #include "paraload/run/print_record_builder.hpp"
 
@@ -24,7 +25,7 @@ PrintRecord build_print_record(const Model& m, double t, const State& s, const E
     p.horizontal_velocity = f.x_rate;
     p.horizontal_accel = a.forebody.x;
     p.total_accel = std::sqrt(a.forebody.x * a.forebody.x + a.forebody.z * a.forebody.z);
-    p.flight_path_deg = e.forebody.flight_path * deg;
+    p.flight_path_deg = flight_path_angle(f) * deg;
     p.mach = e.forebody.mach;
     p.riser_tension = w.tension;
     p.pull_off_angle_deg = r.PHI * deg;
@@ -38,7 +39,7 @@ PrintRecord build_print_record(const Model& m, double t, const State& s, const E
     p.vertical_accel = a.forebody.z;
     p.decel_total_accel =
         std::sqrt(a.decelerator.x * a.decelerator.x + a.decelerator.z * a.decelerator.z);
-    p.decel_flight_path_deg = e.decelerator.flight_path * deg;
+    p.decel_flight_path_deg = flight_path_angle(d) * deg;
     p.decel_mach = e.decelerator.mach;
     p.riser_damping_force = w.damping_force;
     p.pull_off_rate_deg = r.PHID * deg;
