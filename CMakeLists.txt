@@ -35,7 +35,12 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
-find_package(tomlplusplus REQUIRED)
+# toml++ is used header-only (its .inl files compiled into the one reader
+# that includes it): the command line then needs no C++ shared library.
+find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
+add_library(paraload_toml INTERFACE)
+target_include_directories(paraload_toml SYSTEM INTERFACE ${TOMLPLUSPLUS_INCLUDE_DIR})
+target_compile_definitions(paraload_toml INTERFACE TOML_HEADER_ONLY=1)
 find_package(nlohmann_json REQUIRED)
 
 # The library: physics, run control and file formats. No part of the physics
@@ -43,7 +48,7 @@ find_package(nlohmann_json REQUIRED)
 file(GLOB_RECURSE PARALOAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/paraload/*.cpp)
 add_library(paraload_core STATIC ${PARALOAD_SOURCES})
 target_include_directories(paraload_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers tomlplusplus::tomlplusplus
+target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers paraload_toml
                       nlohmann_json::nlohmann_json)
 
 # The command line; the sample deck is built in, for `paraload run` alone.
@@ -54,6 +59,15 @@ add_executable(paraload app/main.cpp app/run_command.cpp app/convert_command.cpp
                         app/plot_command.cpp)
 target_include_directories(paraload PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(paraload PRIVATE paraload_core CLI11::CLI11)
+# The C++ runtime linked in: a run of the sample spends more time starting
+# than computing, and loading and relocating libstdc++.so is the largest part
+# of the start (docs/numerics.md, "Speed"). libc and libm stay shared: a
+# static libm computes pow and atan2 with other code paths, and the printed
+# values would then differ in the last digit from every other build.
+option(PARALOAD_STATIC_RUNTIME "Link libstdc++ and libgcc into the paraload command" ON)
+if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_SANITIZE)
+  target_link_options(paraload PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

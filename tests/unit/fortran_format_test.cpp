@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace paraload {
@@ -140,6 +143,52 @@ TEST(FortranFormat, RecordRejectsBadListsAndSurplusValues) {
     EXPECT_THROW(fortran_record("F8.3)", v), std::invalid_argument);
     EXPECT_THROW(fortran_record("I5", v), std::invalid_argument);
     EXPECT_THROW(fortran_record("F8.3,", v), std::invalid_argument);
+}
+
+// The old formatter (printf's %.*f, then the FORTRAN rules), kept here as the
+// reference the fast path of fortran_f is checked against.
+std::string reference_f(double v, int width, int decimals) {
+    if (v == 0.0) return std::string(static_cast<std::size_t>(width) - 3, ' ') + "0.0";
+    if (std::fabs(v) >= std::pow(10.0, width)) return std::string(width, '*');
+    char buffer[128];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, std::fabs(v));
+    std::string digits = buffer;
+    if (decimals == 0) digits += '.';
+    const std::string sign = std::signbit(v) ? "-" : "";
+    std::string text = sign + digits;
+    if (static_cast<int>(text.size()) > width && decimals > 0 && digits.starts_with("0.")) {
+        text = sign + digits.substr(1);
+    }
+    if (static_cast<int>(text.size()) > width) return std::string(width, '*');
+    return std::string(static_cast<std::size_t>(width) - text.size(), ' ') + text;
+}
+
+TEST(FortranFormat, FixedFieldsRoundExactlyAsPrintfDoes) {
+    std::mt19937_64 random(20261213);
+    std::uniform_real_distribution<double> exponent(-9.0, 12.0), unit(0.0, 1.0);
+    std::uniform_int_distribution<int> decimals(0, 12), width(1, 24);
+    long compared = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const int d = decimals(random);
+        double v = std::pow(10.0, exponent(random)) * (unit(random) < 0.5 ? -1 : 1);
+        // Every fourth value an exact tie or a near tie at the field's last
+        // digit: the cases a shortcut through v * 10^d could get wrong.
+        if (i % 4 == 0) {
+            const double half_units = std::floor(std::fabs(v) * std::pow(10.0, d)) + 0.5;
+            v = std::copysign(half_units / std::pow(10.0, d), v);
+            if (i % 8 == 0) v = std::nextafter(v, i % 16 == 0 ? 0.0 : 2 * v);
+        }
+        const int w = i % 3 == 0 ? 24 : width(random);
+        ASSERT_EQ(fortran_f(v, w, d), reference_f(v, w, d))
+            << std::hexfloat << v << " F" << w << "." << d;
+        ++compared;
+    }
+    // Exact ties that printf rounds to even and a product that lands on .5.
+    for (double v :
+         {0.125, 0.375, 2.5, 3.5, 1.0005, 1234.5, 0.45, 1e15 + 0.5, 4503599627370495.5}) {
+        for (int d = 0; d <= 4; ++d) EXPECT_EQ(fortran_f(v, 24, d), reference_f(v, 24, d)) << v;
+    }
+    EXPECT_EQ(compared, 200000);
 }
 
 }  // namespace

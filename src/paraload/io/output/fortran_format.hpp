@@ -21,6 +21,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace paraload {
 
@@ -41,5 +42,27 @@ std::string fortran_e(double v, int width, int decimals);
 // Throws std::invalid_argument for an edit list it cannot read and
 // std::length_error when there are more values than F/E descriptors.
 std::string fortran_record(std::string_view edit_list, std::span<const double> values);
+
+struct FortranEditItem {
+    char kind;  // 'X' (one blank), 'F' or 'E'
+    int width = 0;
+    int decimals = 0;
+};
+
+// An edit list read once and used for many records (the listing writes
+// thousands with a handful of lists): write(values) == fortran_record(text,
+// values), with the same exceptions (std::invalid_argument from the
+// constructor).
+class FortranEditList {
+  public:
+    explicit FortranEditList(std::string_view edit_list);
+    std::string write(std::span<const double> values) const;
+    // Appends the record to `record` (no allocation when it has room).
+    void append(std::string& record, std::span<const double> values) const;
+
+  private:
+    std::string text_;
+    std::vector<FortranEditItem> items_;
+};
 
 }  // namespace paraload
