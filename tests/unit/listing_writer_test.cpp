@@ -488,6 +488,34 @@ TEST(ListingWriter, NonConvergenceIsPrintedAfterTheBlockItFollows) {
     EXPECT_EQ(lines[first + 18].substr(0, 15), "          0.100");
 }
 
+TEST(ListingWriter, EventsArePrintedAfterTheLastBlockAtOrBeforeTheirTime) {
+    Sample s = load_sample();  // blocks every 0.05 s from T = 0
+    s.result.events = {
+        {0.0731234567, EventKind::riser_slack, "riser slack (LT < LT0): no tension", true},
+        {0.1, EventKind::inflation_breakpoint, "inflation table corner TTI(2) = 0.1 s", false},
+    };
+    const auto lines = listing_lines(sample_case(), s.result);
+    const std::size_t first = find_line(lines, kHeadings[0]) + 10;
+    // Block T = 0.050 and its blank line, then the event at 0.0731...,
+    // located: nine digits.
+    EXPECT_EQ(lines[first + 8].substr(0, 15), "          0.050");
+    const std::size_t slack =
+        find_line(lines,
+                  "  EVENT at T = 0.0731234567 s: riser-slack: riser slack (LT < LT0): "
+                  "no tension");
+    EXPECT_EQ(slack, first + 16);
+    // Notes after one block in time order: the bridle diagnostic (0.1125 s,
+    // printed after block 2 by its own count) comes after the event.
+    EXPECT_EQ(lines[slack + 1], "                   ITERATION DOES NOT CONVERGE");
+    EXPECT_EQ(lines[slack + 3].substr(0, 15), "          0.100");
+    // At a block's own time: after that block, marked as found to one step.
+    const std::size_t corner =
+        find_line(lines,
+                  "  EVENT at T = 0.1 s: inflation-breakpoint: inflation table corner TTI(2) = 0.1 "
+                  "s (to one step)");
+    EXPECT_EQ(lines[corner - 8].substr(0, 15), "          0.100");
+}
+
 TEST(ListingWriter, RunWithoutBlocksStillPrintsItsPages) {
     RunResult result;
     result.diagnostics.push_back(

@@ -412,6 +412,30 @@ TEST(Summary, JsonReadsBackWithTheRequiredKeys) {
     EXPECT_TRUE(j2["riser_slack_intervals"][0].at("open_at_end").get<bool>());
 }
 
+TEST(Summary, EventsInJsonAndInThePrintedBlock) {
+    RunResult r;
+    r.events = {{2.0, EventKind::inflation_breakpoint, "inflation table corner TTI(2) = 2 s", true},
+                {2.5, EventKind::riser_slack, "riser slack (LT < LT0): no tension", true},
+                {14.0, EventKind::end_time, "T = TTT = 14 s", true}};
+    const RunSummary s =
+        SummaryRecorder(build_model(sample_case(), ModelOptions::manual())).finish(r, 0.);
+    ASSERT_EQ(s.events.size(), 3u);
+    std::ostringstream out;
+    write_summary_json(out, {s}, {});
+    const nlohmann::json events = nlohmann::json::parse(out.str())["runs"][0].at("events");
+    ASSERT_EQ(events.size(), 3u);
+    EXPECT_EQ(events[1].at("time_s").get<double>(), 2.5);
+    EXPECT_EQ(events[1].at("kind"), "riser-slack");
+    EXPECT_EQ(events[1].at("description"), "riser slack (LT < LT0): no tension");
+    EXPECT_TRUE(events[1].at("located").get<bool>());
+    std::ostringstream text;
+    print_summary(text, s);
+    EXPECT_NE(text.str().find("events                 3 located: 1 inflation-breakpoint, 1 "
+                              "riser-slack, 1 end-time\n"),
+              std::string::npos)
+        << text.str();
+}
+
 TEST(Summary, EndReasonNamesInJson) {
     RunSummary s;
     for (auto [reason, name] : {std::pair{EndReason::end_time, "end_time"},

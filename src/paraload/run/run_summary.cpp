@@ -163,6 +163,7 @@ RunSummary SummaryRecorder::finish(const RunResult& result, double wall_time_s) 
     out.observed_states = observed_;
     out.wall_time = wall_time_s;
     out.diagnostics = result.diagnostics;
+    out.events = result.events;
     return out;
 }
 

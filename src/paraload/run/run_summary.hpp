@@ -103,6 +103,7 @@ struct RunSummary {
     long observed_states = 0;
     double wall_time = 0;  // [s]
     std::vector<Diagnostic> diagnostics;
+    std::vector<Event> events;  // RunResult::events, in time order
 };
 
 class SummaryRecorder {

@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "paraload/io/output/fortran_format.hpp"
@@ -283,12 +284,27 @@ void write_block_heading(Printer& p) {
     p.blank(3);
 }
 
+// FORMAT 51's rows, read once: a listing writes thousands of blocks.
+const std::array<FortranEditList, kBlockRows.size()>& block_row_lists() {
+    static const std::array<FortranEditList, kBlockRows.size()> lists = [] {
+        return [&]<std::size_t... I>(std::index_sequence<I...>) {
+            return std::array<FortranEditList, sizeof...(I)>{FortranEditList(kBlockRows[I])...};
+        }
+        (std::make_index_sequence<kBlockRows.size()>{});
+    }();
+    return lists;
+}
+
 // FORMAT 51: 7 rows of 12, then an empty record (its final '/').
 void write_block(Printer& p, const PrintRecord& block) {
     std::array<double, kPrintColumns> values{};
     for (std::size_t i = 0; i < values.size(); ++i) values[i] = block.*kPrintColumnTable[i].field;
+    std::string record;
+    record.reserve(160);
     for (std::size_t row = 0; row < kBlockRows.size(); ++row) {
-        p.record(fortran_record(kBlockRows[row], std::span(values).subspan(row * 12, 12)));
+        record.clear();
+        block_row_lists()[row].append(record, std::span(values).subspan(row * 12, 12));
+        p.record(record);
     }
     p.blank();
 }
@@ -313,19 +329,50 @@ void write_diagnostic(Printer& p, const Diagnostic& d) {
     p.line(std::string(fatal ? "  FATAL: " : "  WARNING: ") + d.message);
 }
 
+// "  EVENT at T = 2.12457 s: riser-slack: riser slack (LT < LT0)", with
+// "(to one step)" when a fixed step only bracketed it.
+void write_event(Printer& p, const Event& e) {
+    char time[64];
+    std::snprintf(time, sizeof time, "%.9g", e.time);
+    p.line(std::string("  EVENT at T = ") + time + " s: " + std::string(event_kind_name(e.kind)) +
+           ": " + e.description + (e.located ? "" : " (to one step)"));
+}
+
 // The blocks in the order the main program prints them, each diagnostic
 // after the `blocks_before`-th block (those with 0 after the first heading,
-// which the 1973 program writes before its first call of SUBR).
+// which the 1973 program writes before its first call of SUBR), each event
+// after the last block printed at or before its time.
 void write_blocks(Printer& p, const RunResult& result) {
-    std::vector<const Diagnostic*> pending;
-    for (const Diagnostic& d : result.diagnostics) pending.push_back(&d);
-    std::stable_sort(pending.begin(), pending.end(), [](const Diagnostic* a, const Diagnostic* b) {
-        return a->blocks_before < b->blocks_before;
+    struct Note {
+        long blocks_before;
+        double time;
+        const Diagnostic* diagnostic;
+        const Event* event;
+    };
+    std::vector<Note> pending;
+    for (const Diagnostic& d : result.diagnostics)
+        pending.push_back({d.blocks_before, d.time, &d, nullptr});
+    for (const Event& e : result.events) {
+        const auto after =
+            std::upper_bound(result.blocks.begin(), result.blocks.end(), e.time,
+                             [](double t, const PrintRecord& block) { return t < block.time; });
+        pending.push_back({static_cast<long>(after - result.blocks.begin()), e.time, nullptr, &e});
+    }
+    std::stable_sort(pending.begin(), pending.end(), [](const Note& a, const Note& b) {
+        return a.blocks_before != b.blocks_before ? a.blocks_before < b.blocks_before
+                                                  : a.time < b.time;
     });
     std::size_t next = 0;
+    const auto write_note = [&](const Note& n) {
+        if (n.diagnostic) {
+            write_diagnostic(p, *n.diagnostic);
+        } else {
+            write_event(p, *n.event);
+        }
+    };
     const auto write_diagnostics_up_to = [&](long printed) {
-        while (next < pending.size() && pending[next]->blocks_before <= printed) {
-            write_diagnostic(p, *pending[next++]);
+        while (next < pending.size() && pending[next].blocks_before <= printed) {
+            write_note(pending[next++]);
         }
     };
 
@@ -346,7 +393,7 @@ void write_blocks(Printer& p, const RunResult& result) {
         write_block(p, result.blocks[i]);
         write_diagnostics_up_to(static_cast<long>(i) + 1);
     }
-    while (next < pending.size()) write_diagnostic(p, *pending[next++]);
+    while (next < pending.size()) write_note(pending[next++]);
 }
 
 }  // namespace

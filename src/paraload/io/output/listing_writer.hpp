@@ -12,7 +12,12 @@
 //     1973 size (8 Mach x 16 angles) as the 1973 arrays were;
 //   - the output blocks (FORMAT 51), under the 7 heading rows of FORMAT 50,
 //     repeated on a new page every 6 blocks; the final block after FORMAT 52
-//     "RUN ENDED BY CONSTRAINT"; each diagnostic after the block it follows.
+//     "RUN ENDED BY CONSTRAINT"; each diagnostic after the block it follows;
+//   - each event of the run (RunResult::events: riser slack and taut, bridle
+//     configuration, reaction control, table corners, the step switch, the
+//     end) as one line "  EVENT at T = ... s: KIND: what" after the last
+//     block printed at or before its time, " (to one step)" added when a
+//     fixed step only bracketed it.
 //
 // Carriage control is interpreted, not printed: a record whose control
 // character is '1' starts with a form feed '\f', a blank control character is

@@ -1,8 +1,11 @@
 #include "paraload/io/output/summary_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -74,6 +77,13 @@ Json run_json(const RunSummary& s) {
              {"code", d.code},
              {"message", d.message}});
     j["diagnostics"] = std::move(diags);
+    Json events = Json::array();
+    for (const Event& e : s.events)
+        events.push_back({{"time_s", number(e.time)},
+                          {"kind", std::string(event_kind_name(e.kind))},
+                          {"description", e.description},
+                          {"located", e.located}});
+    j["events"] = std::move(events);
     return j;
 }
 
@@ -121,6 +131,34 @@ void write_summary_json(std::ostream& out, const std::vector<RunSummary>& runs,
     out << doc.dump(2) << '\n';
 }
 
+// "  events                 3 located: 2 inflation-breakpoint, 1 end-time"
+std::string events_text(const std::vector<Event>& events) {
+    if (events.empty()) return "  events                 none\n";
+    std::vector<std::pair<EventKind, long>> counts;  // in order of first appearance
+    long located = 0;
+    for (const Event& e : events) {
+        located += e.located ? 1 : 0;
+        auto it = std::find_if(counts.begin(), counts.end(),
+                               [&](const auto& c) { return c.first == e.kind; });
+        if (it == counts.end()) {
+            counts.push_back({e.kind, 1});
+        } else {
+            ++it->second;
+        }
+    }
+    std::string text = format("  events                 %zu", events.size());
+    if (located == static_cast<long>(events.size()) && located > 0) {
+        text += " located";
+    } else if (located == 0 && !events.empty()) {
+        text += " (to one step)";
+    }
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        text += format("%s%ld ", i == 0 ? ": " : ", ", counts[i].second) +
+                std::string(event_kind_name(counts[i].first));
+    }
+    return text + "\n";
+}
+
 void print_summary(std::ostream& out, const RunSummary& s) {
     std::string text = format("run %d", s.run_number);
     if (!s.title.empty()) text += ": " + s.title;
@@ -152,6 +190,7 @@ void print_summary(std::ostream& out, const RunSummary& s) {
     text += s.not_converged_all_calls >= 0
                 ? format(", %ld in all calls\n", s.not_converged_all_calls)
                 : std::string(", total over all calls unknown\n");
+    text += events_text(s.events);
     text += format("  work                   %ld steps, %ld evaluations, %.3f s wall time\n",
                    s.steps, s.rhs_evaluations, s.wall_time);
     out << text;

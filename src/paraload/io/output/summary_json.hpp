@@ -25,7 +25,9 @@
 //   end_reason: "end_time" | "end_altitude" | "numerical_failure",
 //   end_time_s, end_altitude_m, end_range_m, failure_time_s (numerical_failure only),
 //   steps, rhs_evaluations, observed_states, wall_time_s,
-//   diagnostics: [{"severity": "warning"|"fatal", "time_s", "code", "message"}]
+//   diagnostics: [{"severity": "warning"|"fatal", "time_s", "code", "message"}],
+//   events: [{"time_s", "kind": "riser-slack"|..., "description", "located"}]
+//     (integrate/events.hpp; located false: a fixed step bracketed it)
 #pragma once
 
 #include <ostream>

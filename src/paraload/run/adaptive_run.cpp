@@ -1,0 +1,586 @@
+#include "paraload/run/adaptive_run.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <boost/math/tools/minima.hpp>
+
+#include "paraload/dynamics/initial_state.hpp"
+#include "paraload/integrate/dopri5_stepper.hpp"
+#include "paraload/integrate/event_location.hpp"
+#include "paraload/integrate/state_vector.hpp"
+#include "paraload/run/print_record_builder.hpp"
+#include "paraload/run/print_schedule.hpp"
+#include "paraload/run/run_diagnostics.hpp"
+#include "paraload/run/run_events.hpp"
+
+namespace paraload::run_internal {
+namespace {
+
+class AdaptiveRun {
+  public:
+    AdaptiveRun(const Model& m, const IntegratorSettings& s, const StepObserver* observer,
+                RunResult& result)
+        : m_(m),
+          set_(s),
+          observer_(observer),
+          result_(result),
+          diag_(result, m),
+          rc_(m.input.run),
+          rcs_params_(m.input.reaction_control),
+          stepper_(s.rtol, s.atol),
+          prints_(m.input.run),
+          stops_(known_stops(m)) {
+        rcs_active_ = m.options.reaction_control && rcs_params_.max_torque != 0.;
+    }
+
+    void run();
+
+  private:
+    using Phase = ReactionControlState::Phase;
+
+    // One evaluation of the right-hand side with the current phase.
+    void eval(double t, const StateVector& x, Evaluation& e, long& counter) {
+        ++counter;
+        evaluate(m_, t, unpack(x), rcs_, e);
+    }
+    static const char* fault_of(const Evaluation& e) {
+        if (e.singular) return "the forebody's mass matrix is singular";
+        if (const char* q = non_finite(e)) return q;
+        return nullptr;
+    }
+
+    // What a step can find inside it: switching functions of the state
+    // alone (the ground, the reaction control's thresholds), located on the
+    // dense output without evaluations; the riser's stretch and the bridle
+    // configuration, located with evaluations at dense-output states.
+    enum class Found {
+        none,
+        altitude,
+        rcs_on,
+        rcs_ramp,
+        rcs_full_again,
+        rcs_reverse,
+        riser,
+        bridle
+    };
+    struct Detection {
+        Found what = Found::none;
+        double before = 0, after = 0;
+    };
+
+    Detection detect(double t0, const StateVector& x0, const Evaluation& e0, double t1,
+                     const StateVector& x1, const Evaluation& e1);
+    void consider(Detection& best, Found what, const SignChange& c) {
+        if (best.what == Found::none || c.before < best.before) best = {what, c.before, c.after};
+    }
+
+    void accept(double t1, const StateVector& x1, const Evaluation& e1, const StateVector& d1);
+    void observe_state();
+    void print_due();
+    bool record_tether_events(const Evaluation& from, const Evaluation& to, double t);
+    void hop(double after);
+    static constexpr int kMaxAttempts = 8;
+    void refine_peak();
+    void update_peak(double t, double tension) {
+        if (tension > result_.peak_tension) {
+            result_.peak_tension = tension;
+            result_.peak_tension_time = t;
+        }
+    }
+    // Applies a state event found at the current time.
+    void apply_state_event(Found what);
+    void restart();
+    double next_stop() const;
+    void finish(EndReason why);
+    void fail(double t, const char* code, const std::string& what);
+
+    const Model& m_;
+    const IntegratorSettings& set_;
+    const StepObserver* observer_;
+    RunResult& result_;
+    RunDiagnostics diag_;
+    const RunControl& rc_;
+    const ReactionControl& rcs_params_;
+    Dopri5Stepper stepper_;
+    PrintSchedule prints_;
+    std::vector<Stop> stops_;
+    std::size_t next_stop_index_ = 0;
+    bool rcs_active_ = false;
+    ReactionControlState rcs_{};
+
+    // The current, accepted state.
+    double t_ = 0;
+    StateVector x_{}, dxdt_{};
+    Evaluation e_{};
+    double h_ = 0;
+    bool ended_ = false;
+    // Stage evaluations of the step being tried that need reporting.
+    std::vector<std::pair<double, Evaluation>> flagged_;
+    const char* stage_fault_ = nullptr;
+    Evaluation stage_{};
+    // The last accepted states with their steps' dense output, for the peak.
+    struct PeakSample {
+        double t;
+        double tension;
+        Dopri5Stepper::Segment segment;  // the step that ended at t
+    };
+    std::vector<PeakSample> samples_;
+    // A located event the next step ends at.
+    struct Target {
+        bool active = false;
+        Found what = Found::none;
+        double time = 0;   // where the step ends (before the event for riser and bridle)
+        double after = 0;  // the first time on the other side
+        int attempts = 0;
+    } target_;
+};
+
+double AdaptiveRun::next_stop() const {
+    double stop = rc_.end_time;
+    if (next_stop_index_ < stops_.size()) stop = std::min(stop, stops_[next_stop_index_].time);
+    if (rcs_active_ && rcs_.phase == Phase::ramp)
+        stop = std::min(stop, rcs_.held_until + rcs_params_.valve_close_time);
+    if (target_.active) stop = std::min(stop, target_.time);
+    return stop;
+}
+
+AdaptiveRun::Detection AdaptiveRun::detect(double t0, const StateVector& x0, const Evaluation& e0,
+                                           double t1, const StateVector& x1, const Evaluation& e1) {
+    Detection best;
+    const double tol = set_.event_time_tolerance;
+    IntegratorStats& st = result_.stats;
+    auto state_fn = [&](auto&& g, Found what, bool triggered_before, bool triggered_after) {
+        if (triggered_before || !triggered_after) return;
+        // g < 0 before the event, >= 0 on the triggered side.
+        const double ga = std::min(g(x0), -1e-300);
+        const double gb = g(x1);
+        consider(best, what,
+                 locate_sign_change([&](double t) { return g(stepper_.state_at(t)); }, t0, t1, ga,
+                                    gb, tol));
+    };
+    // Z = HHH
+    {
+        auto g = [&](const StateVector& x) { return rc_.end_altitude - x[1]; };
+        state_fn(g, Found::altitude, x0[1] < rc_.end_altitude, x1[1] < rc_.end_altitude);
+    }
+    if (rcs_active_) {
+        const double on = rcs_params_.rate_on, off = rcs_params_.rate_off;
+        auto rate = [](const StateVector& x) { return x[8]; };
+        if (rcs_.phase == Phase::off) {
+            auto g = [&](const StateVector& x) { return std::fabs(rate(x)) - on; };
+            state_fn(g, Found::rcs_on, g(x0) >= 0., g(x1) >= 0.);
+        } else if (rcs_.phase == Phase::full) {
+            auto g = [&](const StateVector& x) { return off - std::fabs(rate(x)); };
+            state_fn(g, Found::rcs_ramp, g(x0) >= 0., g(x1) >= 0.);
+        } else {
+            auto g = [&](const StateVector& x) { return std::fabs(rate(x)) - off; };
+            state_fn(g, Found::rcs_full_again, g(x0) > 0., g(x1) > 0.);
+            // the torque follows the sign of THED
+            const double sign = rcs_.torque > 0. ? -1. : 1.;  // the rate's sign it opposes
+            auto r = [&](const StateVector& x) { return -sign * rate(x); };
+            state_fn(r, Found::rcs_reverse, r(x0) > 0., r(x1) > 0.);
+        }
+    }
+    // The riser and the bridle: from evaluations on the dense output.
+    Evaluation probe{};
+    auto probe_at = [&](double t) -> const Evaluation& {
+        eval(t, stepper_.state_at(t), probe, st.event_evaluations);
+        diag_.check(t, probe);
+        return probe;
+    };
+    if (riser_slack(e0) != riser_slack(e1)) {
+        const double sign = riser_slack(e0) ? -1. : 1.;
+        auto g = [&](double t) {
+            const Evaluation& e = probe_at(t);
+            return fault_of(e) ? sign * 1e-300 : riser_stretch(e);
+        };
+        const double ga = riser_stretch(e0) == 0. ? sign * 1e-300 : riser_stretch(e0);
+        consider(best, Found::riser, locate_sign_change(g, t0, t1, ga, riser_stretch(e1), tol));
+    }
+    if (e0.tether.configuration != e1.tether.configuration) {
+        const BridleConfiguration from = e0.tether.configuration;
+        const BridleConfiguration to = e1.tether.configuration;
+        // The boundary is the pull angle at -SIG1 (leg LH2 going slack) or
+        // SIG2 (leg LH1): that angle's distance gives the magnitude, the
+        // configuration the side.
+        const bool side2 = from == BridleConfiguration::at_attach_point2 ||
+                           to == BridleConfiguration::at_attach_point2;
+        const bool side1 = from == BridleConfiguration::at_attach_point1 ||
+                           to == BridleConfiguration::at_attach_point1;
+        auto distance = [&](const Evaluation& e) {
+            const TetherSolution& w = e.tether;
+            if (side1 && side2) return 1.;
+            return side2 ? std::fabs(w.sector2 - w.riser.PHI) : std::fabs(w.riser.PHI + w.sector1);
+        };
+        auto g = [&](double t) {
+            const Evaluation& e = probe_at(t);
+            const double d = std::max(distance(e), 1e-300);
+            if (fault_of(e)) return 1e-300;
+            return e.tether.configuration == from ? d : -d;
+        };
+        consider(best, Found::bridle,
+                 locate_sign_change(g, t0, t1, std::max(distance(e0), 1e-300),
+                                    -std::max(distance(e1), 1e-300), tol));
+    }
+    return best;
+}
+
+void AdaptiveRun::observe_state() {
+    update_peak(t_, e_.tether.tension);
+    if (observer_ && observer_->on_step) observer_->on_step(t_, unpack(x_), e_);
+}
+
+// Rows due at the current time (within the schedule's rounding), from the
+// current evaluation; rows inside a step are written by accept().
+void AdaptiveRun::print_due() {
+    while (prints_.next() <= t_ + prints_.tolerance()) {
+        result_.blocks.push_back(build_print_record(m_, t_, unpack(x_), e_));
+        prints_.advance();
+    }
+}
+
+// A maximum of the tension that may beat the peak: when the tension at the
+// last three accepted states (no event between them) peaks at the middle
+// one, the maximum lies within the two steps around it; Brent's method on
+// their stored dense output finds it, if a parabola through the three
+// says it may exceed the peak so far.
+void AdaptiveRun::refine_peak() {
+    if (!set_.locate_peak_tension || samples_.size() < 3) return;
+    const PeakSample& a = samples_[samples_.size() - 3];
+    const PeakSample& b = samples_[samples_.size() - 2];
+    const PeakSample& c = samples_[samples_.size() - 1];
+    if (!(b.tension >= a.tension && b.tension >= c.tension && b.tension > 0.)) return;
+    // The parabola through the three samples, at its vertex.
+    const double h1 = b.t - a.t, h2 = c.t - b.t;
+    const double d1 = (b.tension - a.tension) / h1, d2 = (c.tension - b.tension) / h2;
+    const double curvature = (d2 - d1) / (h1 + h2);  // half the second derivative
+    double estimate = b.tension;
+    if (curvature < 0.) {
+        const double slope_b = d1 + curvature * h1;  // at b
+        estimate = b.tension - slope_b * slope_b / (4. * curvature);
+    }
+    if (estimate < result_.peak_tension * (1. - 1e-3)) return;
+    IntegratorStats& st = result_.stats;
+    Evaluation probe{};
+    auto negative_tension = [&](double t) {
+        const StateVector x = t <= b.t ? b.segment.at(t) : c.segment.at(t);
+        eval(t, x, probe, st.peak_evaluations);
+        diag_.check(t, probe);
+        return fault_of(probe) ? 0. : -probe.tether.tension;
+    };
+    std::uintmax_t iterations = 60;
+    const auto r =
+        boost::math::tools::brent_find_minima(negative_tension, a.t, c.t, 26, iterations);
+    update_peak(r.first, -r.second);
+}
+
+void AdaptiveRun::restart() {
+    samples_.clear();
+    eval(t_, x_, e_, result_.stats.step_evaluations);
+    diag_.check(t_, e_);
+    dxdt_ = derivative(unpack(x_), e_.acceleration);
+    stepper_.restart();
+}
+
+void AdaptiveRun::apply_state_event(Found what) {
+    const ReactionControlState before = rcs_;
+    const double rate = x_[8];
+    const double tor = rcs_params_.max_torque;
+    switch (what) {
+        case Found::rcs_on:
+        case Found::rcs_full_again:
+            rcs_.phase = Phase::full;
+            rcs_.torque = rate > 0. ? -tor : tor;
+            rcs_.held_until = t_;
+            break;
+        case Found::rcs_ramp:
+            rcs_.held_until = t_;
+            if (rcs_params_.valve_close_time > 0.) {
+                rcs_.phase = Phase::ramp;
+                rcs_.torque = rate > 0. ? -tor : tor;
+            } else {
+                rcs_.phase = Phase::off;
+                rcs_.torque = 0.;
+            }
+            break;
+        case Found::rcs_reverse:
+            rcs_.torque = -rcs_.torque;
+            break;
+        default:
+            return;
+    }
+    if (auto ev = reaction_control_event(t_, before, rcs_, rcs_params_, true))
+        result_.events.push_back(*ev);
+    restart();
+}
+
+// The riser and bridle events between two evaluations, at time t.
+bool AdaptiveRun::record_tether_events(const Evaluation& from, const Evaluation& to, double t) {
+    bool changed = false;
+    if (riser_slack(from) != riser_slack(to)) {
+        result_.events.push_back(riser_event(t, riser_slack(to), true));
+        changed = true;
+    }
+    if (from.tether.configuration != to.tether.configuration) {
+        result_.events.push_back(bridle_event(t, to.tether.configuration, true));
+        changed = true;
+    }
+    return changed;
+}
+
+// From the accepted state just before a located riser or bridle event,
+// across the bracket (at most the event tolerance) with an Euler step to
+// its first time on the far side; the integration restarts there.
+void AdaptiveRun::hop(double after) {
+    const Evaluation before = e_;
+    if (after > t_) {
+        StateVector xb = x_;
+        for (std::size_t i = 0; i < xb.size(); ++i) xb[i] += (after - t_) * dxdt_[i];
+        Evaluation eb{};
+        eval(after, xb, eb, result_.stats.event_evaluations);
+        diag_.check(after, eb);
+        if (fault_of(eb)) return;
+        t_ = after;
+        x_ = xb;
+        e_ = eb;
+        dxdt_ = derivative(unpack(x_), e_.acceleration);
+        observe_state();
+    }
+    samples_.clear();
+    if (record_tether_events(before, e_, t_)) stepper_.restart();
+}
+
+void AdaptiveRun::fail(double t, const char* code, const std::string& what) {
+    std::ostringstream o;
+    o << "numerical failure at T = " << t << " s: " << what
+      << "; last accepted state, at T = " << t_ << " s: " << format_state(unpack(x_))
+      << ". The run stops here.";
+    diag_.fatal(t, code, o.str());
+    result_.end_reason = EndReason::numerical_failure;
+    result_.final_block = -1;
+    ended_ = true;
+}
+
+void AdaptiveRun::finish(EndReason why) {
+    print_due();
+    result_.end_reason = why;
+    if (why == EndReason::end_altitude)
+        result_.events.push_back(
+            {t_, EventKind::end_altitude, "Z = HHH = " + fmt(rc_.end_altitude) + " m", true});
+    else
+        result_.events.push_back(
+            {t_, EventKind::end_time, "T = TTT = " + fmt(rc_.end_time) + " s", true});
+    result_.final_block = static_cast<int>(result_.blocks.size());
+    result_.blocks.push_back(build_print_record(m_, t_, unpack(x_), e_));
+    ended_ = true;
+}
+
+// Makes (t1, x1) the current state after an accepted step: the rows inside
+// the step from its dense output, the warnings its stages raised, the peak.
+void AdaptiveRun::accept(double t1, const StateVector& x1, const Evaluation& e1,
+                         const StateVector& d1) {
+    IntegratorStats& st = result_.stats;
+    const double h = t1 - t_;
+    ++st.accepted_steps;
+    ++result_.steps;
+    st.smallest_step = st.accepted_steps == 1 ? h : std::min(st.smallest_step, h);
+    st.largest_step = std::max(st.largest_step, h);
+    for (double tp = prints_.next(); tp < t1 - prints_.tolerance(); tp = prints_.next()) {
+        const StateVector xp = stepper_.state_at(tp);
+        Evaluation ep{};
+        eval(tp, xp, ep, st.print_evaluations);
+        diag_.check(tp, ep);
+        update_peak(tp, ep.tether.tension);
+        result_.blocks.push_back(build_print_record(m_, tp, unpack(xp), ep));
+        prints_.advance();
+    }
+    for (const auto& [ts, ev] : flagged_) diag_.check(ts, ev);
+    const bool same_piece =
+        !riser_slack(e_) && !riser_slack(e1) && e_.tether.configuration == e1.tether.configuration;
+    if (!same_piece) samples_.clear();
+    if (samples_.empty()) samples_.push_back({t_, e_.tether.tension, {}});
+    t_ = t1;
+    x_ = x1;
+    e_ = e1;
+    dxdt_ = d1;
+    if (same_piece && set_.locate_peak_tension) {
+        samples_.push_back({t_, e_.tether.tension, stepper_.segment()});
+        if (samples_.size() > 3) samples_.erase(samples_.begin());
+        refine_peak();
+    }
+    observe_state();
+}
+
+void AdaptiveRun::run() {
+    IntegratorStats& st = result_.stats;
+    st.method = IntegrationMethod::dopri5;
+    result_.geometry = initial_geometry_report(m_);
+    t_ = rc_.start_time;
+    x_ = pack(initial_state(m_));
+    if (rcs_active_) {
+        rcs_ = update_reaction_control({}, x_[8], t_, rcs_params_, false);
+        if (auto ev = reaction_control_event(t_, {}, rcs_, rcs_params_, true))
+            result_.events.push_back(*ev);
+    }
+    eval(t_, x_, e_, st.step_evaluations);
+    diag_.check(t_, e_);
+    dxdt_ = derivative(unpack(x_), e_.acceleration);
+    observe_state();
+    print_due();
+    if (const char* f = fault_of(e_)) {
+        fail(t_, e_.singular ? "singular-matrix" : "non-finite", f);
+    } else if (x_[1] < rc_.end_altitude || t_ >= rc_.end_time) {
+        finish(x_[1] < rc_.end_altitude ? EndReason::end_altitude : EndReason::end_time);
+    }
+    while (next_stop_index_ < stops_.size() && stops_[next_stop_index_].time <= t_)
+        ++next_stop_index_;
+
+    // The first step: Hairer's estimate (one evaluation).
+    const double max_step = set_.max_step > 0. ? set_.max_step : HUGE_VAL;
+    if (set_.initial_step > 0.) {
+        h_ = std::min(set_.initial_step, max_step);
+    } else if (!ended_) {
+        const StateVector f0 = dxdt_;
+        const double d0 = stepper_.norm(x_, x_, x_), d1 = stepper_.norm(f0, x_, x_);
+        double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+        h0 = std::min(h0, max_step);
+        StateVector x1{};
+        for (std::size_t i = 0; i < x1.size(); ++i) x1[i] = x_[i] + h0 * f0[i];
+        Evaluation e1{};
+        eval(t_ + h0, x1, e1, st.step_evaluations);
+        const StateVector f1 = derivative(unpack(x1), e1.acceleration);
+        StateVector df{};
+        for (std::size_t i = 0; i < df.size(); ++i) df[i] = f1[i] - f0[i];
+        const double d2 = stepper_.norm(df, x_, x_) / h0;
+        const double dm = std::max(d1, d2);
+        const double h1 = !std::isfinite(dm) ? 1e-6
+                          : dm <= 1e-15      ? std::max(1e-6, h0 * 1e-3)
+                                             : std::pow(0.01 / dm, 0.2);
+        h_ = std::min({100. * h0, h1, max_step});
+    }
+
+    auto system = [&](const StateVector& xv, StateVector& dxdt, double ts) {
+        eval(ts, xv, stage_, st.step_evaluations);
+        if (!stage_fault_) stage_fault_ = fault_of(stage_);
+        if (stage_.out_of_range || !stage_.tether.converged) flagged_.emplace_back(ts, stage_);
+        dxdt = derivative(unpack(xv), stage_.acceleration);
+    };
+
+    const double tol = set_.event_time_tolerance;
+    StateVector x1{}, d1{};
+    while (!ended_) {
+        if (st.accepted_steps + st.rejected_steps >= set_.max_steps) {
+            fail(t_, "too-many-steps",
+                 "more than " + std::to_string(set_.max_steps) + " steps; tolerances too tight?");
+            break;
+        }
+        const double stop = next_stop();
+        double h = std::min(h_, max_step);
+        bool landing = false;
+        if (t_ + 1.01 * h >= stop) {
+            h = stop - t_;
+            landing = true;
+        }
+        if (!(h >= set_.min_step) && !(landing && h > 0.)) {
+            fail(t_, "step-size-underflow",
+                 "the step size fell below " + fmt(set_.min_step) + " s" +
+                     (stage_fault_ ? std::string(" (") + stage_fault_ + ")" : std::string()));
+            break;
+        }
+        flagged_.clear();
+        stage_fault_ = nullptr;
+        const double err = stepper_.try_step(system, x_, dxdt_, t_, h, x1, d1);
+        if (stage_fault_ || !(err <= 1.)) {
+            ++st.rejected_steps;
+            h_ = stepper_.after_reject(h, stage_fault_ ? HUGE_VAL : err);
+            continue;
+        }
+        const double t1 = landing ? stop : t_ + h;
+        const Evaluation e1 = stage_;
+        // Events inside the step?
+        const Detection d = detect(t_, x_, e_, t1, x1, e1);
+        const bool tether_event = d.what == Found::riser || d.what == Found::bridle;
+        if (d.what != Found::none && t1 - d.before > tol &&
+            (!target_.active || target_.attempts < kMaxAttempts)) {
+            // Step again, to end where the event is: just before it for the
+            // riser and the bridle (the right-hand side picks the side from
+            // the state, so every stage stays on this side), at its first
+            // time on the far side for the switches the run makes itself
+            // (reaction control, the ground).
+            const int attempts = target_.active ? target_.attempts + 1 : 1;
+            if (tether_event && d.before - t_ <= tol) {
+                target_ = {};
+                hop(d.after);
+            } else {
+                target_ = {true, d.what, tether_event ? d.before : d.after, d.after, attempts};
+            }
+            h_ = h;  // the step was accurate; it only went too far
+            continue;
+        }
+        h_ = stepper_.after_accept(h, err);
+        const bool on_target = landing && target_.active && stop == target_.time;
+        const Target reached = target_;
+        if (on_target || d.what != Found::none) target_ = {};
+        const Evaluation e0 = e_;
+        accept(t1, x1, e1, d1);
+        const Found what = d.what != Found::none ? d.what : on_target ? reached.what : Found::none;
+        if (what == Found::riser || what == Found::bridle) {
+            if (d.what != Found::none) {
+                // The step ends at the event (within tolerance), or gave up
+                // stepping to it: this evaluation is already on the far side.
+                if (record_tether_events(e0, e_, std::min(t_, d.after))) stepper_.restart();
+            } else {
+                hop(reached.after);
+            }
+        } else if (what == Found::altitude) {
+            finish(EndReason::end_altitude);
+            break;
+        } else if (what != Found::none) {
+            apply_state_event(what);
+        }
+        // Known stops reached.
+        while (next_stop_index_ < stops_.size() && stops_[next_stop_index_].time <= t_) {
+            const Stop& s = stops_[next_stop_index_++];
+            result_.events.push_back({s.time, s.kind, s.description, true});
+        }
+        if (rcs_active_ && rcs_.phase == Phase::ramp &&
+            t_ >= rcs_.held_until + rcs_params_.valve_close_time) {
+            const ReactionControlState before = rcs_;
+            rcs_.phase = Phase::off;
+            rcs_.torque = 0.;
+            if (auto ev = reaction_control_event(t_, before, rcs_, rcs_params_, true))
+                result_.events.push_back(*ev);
+            restart();
+        }
+        print_due();
+        if (t_ >= rc_.end_time) {
+            finish(EndReason::end_time);
+        } else if (x_[1] < rc_.end_altitude) {
+            finish(EndReason::end_altitude);
+        }
+    }
+    diag_.finish();
+    st.events = static_cast<long>(result_.events.size());
+    st.evaluations =
+        st.step_evaluations + st.event_evaluations + st.peak_evaluations + st.print_evaluations;
+    result_.rhs_evaluations = st.evaluations;
+}
+
+}  // namespace
+
+void run_adaptive(const Model& m, const IntegratorSettings& settings, const StepObserver* observer,
+                  RunResult& result) {
+    AdaptiveRun run(m, settings, observer, result);
+    run.run();
+}
+
+}  // namespace paraload::run_internal
