@@ -5,13 +5,19 @@
 
 namespace paraload {
 
-BridleLegs bridle_legs(const Bridle& b, double r1, double r2) {
-    const Vector2 p1(b.attach1_axial, b.attach1_lateral);
-    const Vector2 p2(b.attach2_axial, b.attach2_lateral);
-    const Vector2 span = p2 - p1;
-    const double dl = span.norm();
-    const Vector2 e = span / dl;
-    const Vector2 left(-e.y(), e.x());
+BridleFrame bridle_frame(const Bridle& b) {
+    BridleFrame f;
+    f.attach1 = Vector2(b.attach1_axial, b.attach1_lateral);
+    f.attach2 = Vector2(b.attach2_axial, b.attach2_lateral);
+    const Vector2 span = f.attach2 - f.attach1;
+    f.span = span.norm();
+    f.axis = span / f.span;
+    f.left = Vector2(-f.axis.y(), f.axis.x());
+    return f;
+}
+
+BridleLegs bridle_legs(const BridleFrame& f, double r1, double r2) {
+    const double dl = f.span;
     const double along = (r1 * r1 - r2 * r2 + dl * dl) / (2. * dl);
     const double h2 = r1 * r1 - along * along;
     BridleLegs g;
@@ -20,10 +26,14 @@ BridleLegs bridle_legs(const Bridle& b, double r1, double r2) {
         g.confluence = g.leg1 = g.leg2 = Vector2(nan, nan);
         return g;
     }
-    g.confluence = p1 + along * e + std::sqrt(h2) * left;
-    g.leg1 = (g.confluence - p1) / r1;
-    g.leg2 = (g.confluence - p2) / r2;
+    g.confluence = f.attach1 + along * f.axis + std::sqrt(h2) * f.left;
+    g.leg1 = (g.confluence - f.attach1) / r1;
+    g.leg2 = (g.confluence - f.attach2) / r2;
     return g;
+}
+
+BridleLegs bridle_legs(const Bridle& b, double r1, double r2) {
+    return bridle_legs(bridle_frame(b), r1, r2);
 }
 
 PullAngles pull_angles(const BridleLegs& g, const Vector2& w) {

@@ -33,6 +33,17 @@ struct BridleLegs {
 // NaN members when the legs cannot meet.
 BridleLegs bridle_legs(const Bridle& b, double leg1_length, double leg2_length);
 
+// What bridle_legs() takes from the attach points alone, formed once for
+// the passes of a solve.
+struct BridleFrame {
+    Vector2 attach1, attach2;
+    double span;   // DL, |attach2 - attach1|
+    Vector2 axis;  // unit vector from attach point 1 to 2
+    Vector2 left;  // axis turned a quarter to the left: the confluence point's side
+};
+BridleFrame bridle_frame(const Bridle& b);
+BridleLegs bridle_legs(const BridleFrame& f, double leg1_length, double leg2_length);
+
 // Sines and cosines of the manual's angles for a pull in direction `pull`
 // (unit, forebody axes) on the two-leg bridle `g`.
 struct PullAngles {

@@ -8,6 +8,7 @@
 #include "paraload/tether/anderson_acceleration.hpp"
 #include "paraload/tether/bridle_vector_form.hpp"
 #include "paraload/tether/riser_configuration.hpp"
+#include "paraload/tether/spring_law.hpp"
 #include "paraload/tether/stretch_newton_step.hpp"
 
 namespace paraload {
@@ -21,23 +22,15 @@ constexpr int kNewtonPasses = 12;
 // suspension lines 1, 2 [m].
 using Stretch = Eigen::Matrix<double, 4, 1>;
 
-// The riser tension at riser length r.LT: T = K (LT - LT0) with K from
-// KS(T) (the spring table is against tension), solved by substitution
-// (K depends on T only through KS, weakly); zero while slack.
-double consistent_tension(const TetherParams& p, TetherMemory& m, const RiserKinematics& r,
-                          double kphi, double guess, double& ks, bool& out_of_table) {
-    double t = guess;
-    for (int i = 0; i < 50; ++i) {
-        const Lookup1D k = lookup(p.line_stiffness, t);
-        out_of_table = out_of_table || k.out_of_range;
-        ks = k.value;
-        apply_configuration(p, m, m.configuration, ks, kphi);
-        const double next =
-            r.LT < m.unstretched_length ? 0. : m.stiffness * (r.LT - m.unstretched_length);
-        if (std::fabs(next - t) <= 1e-13 * std::fabs(next) + 1e-9) return next;
-        t = next;
-    }
-    return t;
+// K of a configuration, as apply_configuration() sets it (eqs. 136-138).
+double configuration_stiffness(const TetherParams& p, BridleConfiguration choice, double ks,
+                               double kphi) {
+    const double inf = std::numeric_limits<double>::infinity();
+    if (choice == BridleConfiguration::at_attach_point1)
+        return system_stiffness(ks, p.rigid_legs ? inf : p.bridle.leg1_stiffness);
+    if (choice == BridleConfiguration::at_attach_point2)
+        return system_stiffness(ks, p.rigid_legs ? inf : p.bridle.leg2_stiffness);
+    return system_stiffness(ks, kphi);
 }
 
 // KS does not depend on the tension (one value, or all equal): K is then
@@ -54,33 +47,75 @@ bool outside_table(const Table1D& t, double x) {
     return !(x >= t.x.front() && x <= t.x.back());
 }
 
+// The riser tension at riser length `lt`: T = K (LT - LT0), zero while
+// slack, with K from KS(T). Sets `ks` and `k`. For a table against tension
+// that varies, by substitution from `guess` (K depends on T only through
+// KS, weakly).
+double consistent_tension(const TetherParams& p, BridleConfiguration choice, double kphi, double lt,
+                          double lt0, double guess, bool constant_ks, double& ks, double& k,
+                          bool& out_of_table) {
+    if (constant_ks) {
+        ks = p.line_stiffness.y.front();
+        k = configuration_stiffness(p, choice, ks, kphi);
+        const double t = lt < lt0 ? 0. : k * (lt - lt0);
+        out_of_table = out_of_table || outside_table(p.line_stiffness, t);
+        return t;
+    }
+    double t = guess;
+    for (int i = 0; i < 50; ++i) {
+        const Lookup1D l = lookup(p.line_stiffness, t);
+        out_of_table = out_of_table || l.out_of_range;
+        ks = l.value;
+        k = configuration_stiffness(p, choice, ks, kphi);
+        const double next = lt < lt0 ? 0. : k * (lt - lt0);
+        if (std::fabs(next - t) <= 1e-13 * std::fabs(next) + 1e-9) return next;
+        t = next;
+    }
+    return t;
+}
+
+// What the passes of one solve share.
+struct SolveContext {
+    const TetherParams& p;
+    const State& s;
+    const Attitudes& att;
+    BridleFrame frame;
+    bool constant_ks;
+};
+
 // One evaluation of the fixed-point map: geometry from the stretch `u`,
 // configuration from the pull's direction, tension, and the stretch that
 // tension produces. In vector form (bridle_vector_form.hpp): no angle is
-// formed inside the iteration.
+// formed inside the iteration, and SUBR's variables in the memory are set
+// once, from the last pass (settle()).
 struct MapResult {
     Stretch next;
-    RiserKinematics riser;  // A, B, LT (rates and angles filled at the end)
     BridleLegs legs;
-    double tension;
-    double ks;
-    double sin_phi, cos_phi;  // of the pull on the two-leg bridle
+    PullAngles pull;  // of the pull on the two-leg bridle
+    BridleConfiguration configuration;
     bool behind_bridle;
-    double stiffness;       // K
+    double kphi;       // K_phi, eq. 135
+    double ks;         // KS
+    double stiffness;  // K
+    double tension;
+    RiserKinematics riser;  // A, B, LT from the end in use (rates and angles at the end)
     bool legs_stretch;      // both legs taut and elastic, riser taut
     double share1, share2;  // each leg's tension per unit riser tension
 };
 
 // Writes every member of `out` (a pass's result, reused from pass to pass).
-void stretch_map(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
-                 const Stretch& u, double tension_guess, bool constant_line_stiffness,
+// With elastic suspension lines it also moves the decelerator's confluence
+// point in `m`.
+void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, double tension_guess,
                  bool& out_of_table, MapResult& out) {
+    const TetherParams& p = c.p;
     const Bridle& b = p.bridle;
     const SuspensionLines& sl = p.suspension;
     out.next = Stretch::Zero();
     out.legs_stretch = false;
     out.share1 = out.share2 = 0.;
-    out.legs = bridle_legs(b, b.leg1_length + u[0], b.leg2_length + u[1]);
+    const double r1 = b.leg1_length + u[0], r2 = b.leg2_length + u[1];
+    out.legs = bridle_legs(c.frame, r1, r2);
     if (p.elastic_suspension) {
         m.suspension =
             suspension_geometry(sl.line1_length + u[2], sl.line2_length + u[3], sl.skirt_span, p.k);
@@ -88,50 +123,46 @@ void stretch_map(const TetherParams& p, const State& s, const Attitudes& att, Te
         m.ends.BPBAR = m.suspension.BPBAR;
         m.ends.NUP = m.suspension.NUP;
     }
-    // The pull from the two-leg confluence point, in forebody axes, decides
-    // the configuration: inside the cone of the legs both are taut;
-    // otherwise the side of the cone's axis it falls on says which leg is
-    // slack (the boundaries are the legs' lines, shared with the slack
-    // configurations).
-    RiserEnds two_leg = m.ends;
-    two_leg.ABAR = out.legs.confluence.x();
-    two_leg.BBAR = out.legs.confluence.y();
-    const RiserKinematics r2 = riser_position(s, att, two_leg);
-    const Vector2 pull((r2.A * att.cos_pitch + r2.B * att.sin_pitch) / r2.LT,
-                       (-r2.A * att.sin_pitch + r2.B * att.cos_pitch) / r2.LT);
-    const PullAngles pa = pull_angles(out.legs, pull);
-    out.sin_phi = pa.sin_phi;
-    out.cos_phi = pa.cos_phi;
-    const Vector2 riser_end = out.legs.confluence + r2.LT * pull;  // forebody axes
-    const BridleChoice bc = choose_configuration(b, b.leg1_length + u[0], b.leg2_length + u[1],
-                                                 out.legs, pa, riser_end);
-    const BridleConfiguration choice = bc.configuration;
+    // The pull from the two-leg confluence point decides the configuration:
+    // inside the cone of the legs both are taut; otherwise the side of the
+    // cone's axis it falls on says which leg is slack (the boundaries are
+    // the legs' lines, shared with the slack configurations).
+    // The riser in earth axes as riser_kinematics() forms it (the same
+    // roundings, which the located slack events see), turned into forebody
+    // axes for the pull.
+    RiserEnds ends = m.ends;
+    ends.ABAR = out.legs.confluence.x();
+    ends.BBAR = out.legs.confluence.y();
+    out.riser = riser_position(c.s, c.att, ends);
+    const RiserKinematics& r = out.riser;
+    const Vector2 pull((r.A * c.att.cos_pitch + r.B * c.att.sin_pitch) / r.LT,
+                       (-r.A * c.att.sin_pitch + r.B * c.att.cos_pitch) / r.LT);
+    const PullAngles& pa = out.pull = pull_angles(out.legs, pull);
+    const Vector2 riser_end = out.legs.confluence + r.LT * pull;  // forebody axes
+    const BridleChoice bc = choose_configuration(b, r1, r2, out.legs, pa, riser_end);
+    out.configuration = bc.configuration;
     out.behind_bridle = bc.behind_bridle;
-    double kphi = std::numeric_limits<double>::infinity();
+    out.kphi = std::numeric_limits<double>::infinity();
     if (!p.rigid_legs) {
         const BridleStiffness st =
             p.stiffness_follows_stretch
                 ? bridle_stiffness(pa.sin_sig1, pa.cos_sig1, pa.sin_sig2, pa.cos_sig2, pa.sin_sig12,
                                    b.leg1_stiffness, b.leg2_stiffness)
                 : p.unstretched_stiffness;
-        kphi = pull_off_stiffness(st, pa.sin_phi, pa.cos_phi);
+        out.kphi = pull_off_stiffness(st, pa.sin_phi, pa.cos_phi);
     }
-    m.bridle.A0BAR = out.legs.confluence.x();
-    m.bridle.B0BAR = out.legs.confluence.y();
-    apply_configuration(p, m, choice, p.line_stiffness.y.front(), kphi);
-    out.riser = choice == BridleConfiguration::both_legs ? r2 : riser_position(s, att, m.ends);
-    if (constant_line_stiffness) {
-        out.ks = p.line_stiffness.y.front();
-        out.tension = out.riser.LT < m.unstretched_length
-                          ? 0.
-                          : m.stiffness * (out.riser.LT - m.unstretched_length);
-        out_of_table = out_of_table || outside_table(p.line_stiffness, out.tension);
-    } else {
-        out.tension =
-            consistent_tension(p, m, out.riser, kphi, tension_guess, out.ks, out_of_table);
+    double unstretched = p.riser_length;
+    if (out.configuration != BridleConfiguration::both_legs) {
+        const bool one = out.configuration == BridleConfiguration::at_attach_point1;
+        ends.ABAR = one ? b.attach1_axial : b.attach2_axial;
+        ends.BBAR = one ? b.attach1_lateral : b.attach2_lateral;
+        out.riser = riser_position(c.s, c.att, ends);
+        unstretched = p.riser_length + (one ? b.leg1_length : b.leg2_length);
     }
-    out.stiffness = m.stiffness;
-    if (choice == BridleConfiguration::both_legs && !p.rigid_legs) {
+    out.tension =
+        consistent_tension(p, out.configuration, out.kphi, out.riser.LT, unstretched, tension_guess,
+                           c.constant_ks, out.ks, out.stiffness, out_of_table);
+    if (out.configuration == BridleConfiguration::both_legs && !p.rigid_legs) {
         const LegStretch d =
             leg_stretch_from_shares(out.tension, pa.sin_sig2_minus_phi, pa.sin_sig1_plus_phi,
                                     pa.sin_sig12, b.leg1_stiffness, b.leg2_stiffness);
@@ -142,11 +173,20 @@ void stretch_map(const TetherParams& p, const State& s, const Attitudes& att, Te
         out.share2 = pa.sin_sig1_plus_phi / pa.sin_sig12;
     }
     if (p.elastic_suspension) {
-        riser_angles(out.riser, s, m.ends, p.k, p.listing_angles);  // mu for the lines
-        const LineStretch d = line_stretch(out.tension, out.ks, out.riser.MU, m.suspension);
+        RiserKinematics r = out.riser;
+        riser_angles(r, c.s, ends, p.k, p.listing_angles);  // mu for the lines
+        const LineStretch d = line_stretch(out.tension, out.ks, r.MU, m.suspension);
         out.next[2] = d.line1;
         out.next[3] = d.line2;
     }
+}
+
+// SUBR's variables from the last pass: the confluence point, the
+// configuration (ends, K, LT0, LAM, sector limits).
+void settle(const TetherParams& p, TetherMemory& m, const MapResult& g) {
+    m.bridle.A0BAR = g.legs.confluence.x();
+    m.bridle.B0BAR = g.legs.confluence.y();
+    apply_configuration(p, m, g.configuration, g.ks, g.kphi);
 }
 
 // The printed angles of the converged bridle (NU, SIG1, SIG2 and, with a
@@ -181,8 +221,9 @@ void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLe
 // where the plain map with Anderson needs 4 and 6. Returns the last pass's
 // map; `out` gets the passes and the flags.
 template <int N>
-MapResult iterate(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
-                  const IterationPolicy& policy, bool newton, int max_passes, TetherSolution& out) {
+MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy& policy,
+                  bool newton, int max_passes, TetherSolution& out) {
+    const TetherParams& p = c.p;
     // With elastic suspension lines the plain map is barely contractive or
     // not at all (the lines' and legs' compliances are counted both in K and
     // in the geometry): mix by half.
@@ -193,10 +234,9 @@ MapResult iterate(const TetherParams& p, const State& s, const Attitudes& att, T
     Stretch u = Stretch::Zero();
     double tension = 0.;
     MapResult g{};
-    const bool constant_ks = is_constant(p.line_stiffness);
     out.converged = true;
     for (int pass = 1;; ++pass) {
-        stretch_map(p, s, att, m, u, tension, constant_ks, out.tension_out_of_table, g);
+        stretch_map(c, m, u, tension, out.tension_out_of_table, g);
         out.passes = pass;
         out.line_stiffness = g.ks;
         if (!g.next.allFinite() || !std::isfinite(g.tension)) {
@@ -223,8 +263,8 @@ MapResult iterate(const TetherParams& p, const State& s, const Attitudes& att, T
         }
         // A change of configuration changes the map: start the
         // acceleration afresh from a plain step.
-        if (pass > 1 && m.configuration != previous) anderson.reset();
-        previous = m.configuration;
+        if (pass > 1 && g.configuration != previous) anderson.reset();
+        previous = g.configuration;
         Stretch image = g.next;
         if (newton && g.legs_stretch) {
             const Vector2 step = stretch_newton_step(
@@ -251,9 +291,10 @@ template <int N>
 TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
                      const IterationPolicy& policy) {
     TetherSolution out;
+    const SolveContext c{p, s, att, bridle_frame(p.bridle), is_constant(p.line_stiffness)};
     const bool newton = N == 2 && policy.newton_start;
     MapResult g =
-        iterate<N>(p, s, att, m, policy, newton,
+        iterate<N>(c, m, policy, newton,
                    newton ? std::min(kNewtonPasses, policy.max_passes) : policy.max_passes, out);
     // Far from the unstretched bridle (loads no real case reaches) the
     // Newton steps may wander; the plain map with Anderson, as it was
@@ -261,15 +302,16 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
     // pass (the same in both) already failed.
     if (newton && !out.converged && out.passes > 1) {
         const int spent = out.passes;
-        g = iterate<N>(p, s, att, m, policy, false, policy.max_passes, out);
+        g = iterate<N>(c, m, policy, false, policy.max_passes, out);
         out.passes += spent;
     }
+    settle(p, m, g);
     finish_bridle_angles(p, m, g.legs);
-    riser_rates(g.riser, s, att, m.ends);
-    riser_angles(g.riser, s, m.ends, p.k, p.listing_angles);
-    const RiserForce force =
-        riser_force(g.riser.LT, m.unstretched_length, g.riser.LTD, m.stiffness, p.damping);
-    return solution_from(m, g.riser, force, out);
+    RiserKinematics r = g.riser;
+    riser_rates(r, s, att, m.ends);
+    riser_angles(r, s, m.ends, p.k, p.listing_angles);
+    const RiserForce force = riser_force(r.LT, m.unstretched_length, r.LTD, m.stiffness, p.damping);
+    return solution_from(m, r, force, out);
 }
 
 }  // namespace
