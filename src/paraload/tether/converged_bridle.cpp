@@ -80,6 +80,7 @@ struct SolveContext {
     const State& s;
     const Attitudes& att;
     BridleFrame frame;
+    DeceleratorEnd end;  // fixed with rigid suspension lines
     bool constant_ks;
 };
 
@@ -130,10 +131,8 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     // The riser in earth axes as riser_kinematics() forms it (the same
     // roundings, which the located slack events see), turned into forebody
     // axes for the pull.
-    RiserEnds ends = m.ends;
-    ends.ABAR = out.legs.confluence.x();
-    ends.BBAR = out.legs.confluence.y();
-    out.riser = riser_position(c.s, c.att, ends);
+    const DeceleratorEnd end = p.elastic_suspension ? decelerator_end(c.s, c.att, m.ends) : c.end;
+    riser_from(out.riser, end, c.att, out.legs.confluence.x(), out.legs.confluence.y());
     const RiserKinematics& r = out.riser;
     const Vector2 pull((r.A * c.att.cos_pitch + r.B * c.att.sin_pitch) / r.LT,
                        (-r.A * c.att.sin_pitch + r.B * c.att.cos_pitch) / r.LT);
@@ -154,9 +153,8 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     double unstretched = p.riser_length;
     if (out.configuration != BridleConfiguration::both_legs) {
         const bool one = out.configuration == BridleConfiguration::at_attach_point1;
-        ends.ABAR = one ? b.attach1_axial : b.attach2_axial;
-        ends.BBAR = one ? b.attach1_lateral : b.attach2_lateral;
-        out.riser = riser_position(c.s, c.att, ends);
+        riser_from(out.riser, end, c.att, one ? b.attach1_axial : b.attach2_axial,
+                   one ? b.attach1_lateral : b.attach2_lateral);
         unstretched = p.riser_length + (one ? b.leg1_length : b.leg2_length);
     }
     out.tension =
@@ -174,7 +172,7 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     }
     if (p.elastic_suspension) {
         RiserKinematics r = out.riser;
-        riser_angles(r, c.s, ends, p.k, p.listing_angles);  // mu for the lines
+        riser_angles(r, c.s, m.ends, p.k, p.listing_angles);  // mu for the lines (LAM unused)
         const LineStretch d = line_stretch(out.tension, out.ks, r.MU, m.suspension);
         out.next[2] = d.line1;
         out.next[3] = d.line2;
@@ -291,7 +289,12 @@ template <int N>
 TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
                      const IterationPolicy& policy) {
     TetherSolution out;
-    const SolveContext c{p, s, att, bridle_frame(p.bridle), is_constant(p.line_stiffness)};
+    const SolveContext c{p,
+                         s,
+                         att,
+                         bridle_frame(p.bridle),
+                         decelerator_end(s, att, m.ends),
+                         is_constant(p.line_stiffness)};
     const bool newton = N == 2 && policy.newton_start;
     MapResult g =
         iterate<N>(c, m, policy, newton,

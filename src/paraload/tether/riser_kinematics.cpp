@@ -4,15 +4,25 @@
 
 namespace paraload {
 
-RiserKinematics riser_position(const State& s, const Attitudes& a, const RiserEnds& e) {
+DeceleratorEnd decelerator_end(const State& s, const Attitudes& a, const RiserEnds& e) {
     const BodyState& f = s.forebody;
     const BodyState& d = s.decelerator;
-    const double sth = a.sin_pitch, cth = a.cos_pitch;
     const double sthp = a.sin_decel_pitch, cthp = a.cos_decel_pitch;
-    RiserKinematics r{};
-    r.A = d.x + e.APBAR * cthp - e.BPBAR * sthp - f.x - e.ABAR * cth + e.BBAR * sth;
-    r.B = d.z + e.APBAR * sthp + e.BPBAR * cthp - f.z - e.ABAR * sth - e.BBAR * cth;
+    return {d.x + e.APBAR * cthp - e.BPBAR * sthp - f.x,
+            d.z + e.APBAR * sthp + e.BPBAR * cthp - f.z};
+}
+
+void riser_from(RiserKinematics& r, const DeceleratorEnd& end, const Attitudes& a, double abar,
+                double bbar) {
+    const double sth = a.sin_pitch, cth = a.cos_pitch;
+    r.A = end.x - abar * cth + bbar * sth;
+    r.B = end.z - abar * sth - bbar * cth;
     r.LT = std::sqrt(r.A * r.A + r.B * r.B);
+}
+
+RiserKinematics riser_position(const State& s, const Attitudes& a, const RiserEnds& e) {
+    RiserKinematics r{};
+    riser_from(r, decelerator_end(s, a, e), a, e.ABAR, e.BBAR);
     return r;
 }
 

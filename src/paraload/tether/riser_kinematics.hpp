@@ -42,6 +42,17 @@ RiserKinematics riser_vector(const State& s, const Attitudes& att, const RiserEn
 // riser_vector() in two: A, B, LT only (the bridle's fixed point needs no
 // rates), then AD, BD, LTD for the riser found.
 RiserKinematics riser_position(const State& s, const Attitudes& att, const RiserEnds& ends);
+
+// riser_position() in two, for the bridle's passes, where only the
+// forebody's end moves: the decelerator's end less the forebody's c.g.
+// (earth axes), then A, B, LT from a forebody end (ABAR, BBAR). The same
+// operations in the same order, so the same roundings.
+struct DeceleratorEnd {
+    double x, z;
+};
+DeceleratorEnd decelerator_end(const State& s, const Attitudes& att, const RiserEnds& ends);
+void riser_from(RiserKinematics& r, const DeceleratorEnd& end, const Attitudes& att, double abar,
+                double bbar);
 void riser_rates(RiserKinematics& r, const State& s, const Attitudes& att, const RiserEnds& ends);
 void riser_angles(RiserKinematics& r, const State& s, const RiserEnds& ends,
                   const AngleConstants& k, bool listing_angles);
