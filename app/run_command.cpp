@@ -37,7 +37,7 @@ bool is_case_file(const std::string& path) {
 // Every run of a deck runs the 1973 equations unless told otherwise.
 std::vector<CaseRun> runs_of(const Deck& deck) {
     std::vector<CaseRun> runs;
-    for (const Case& c : deck.runs) runs.push_back({c, ModelOptions::listing_1973(), {}});
+    for (const Case& c : deck.runs) runs.push_back({c, ModelOptions::listing_1973(), {}, {}});
     return runs;
 }
 
@@ -73,21 +73,39 @@ ModelOptions options_for(const CaseRun& run, const RunArgs& a) {
     return o;
 }
 
-IntegratorSettings integrator_for(const ModelOptions& o, const RunArgs& a) {
+// The integrator of one run: default_integrator() for its equations, then
+// the case file's [integration] table, then the command line. A conflict
+// the command line makes (--equations 1973 over a case's dopri5) is a usage
+// error; one the case makes alone was refused by the reader.
+IntegratorSettings integrator_for(const ModelOptions& o, const CaseIntegration& c,
+                                  const RunArgs& a) {
+    const auto start_from = [](IntegrationMethod m) {
+        return m == IntegrationMethod::rk4 ? IntegratorSettings::rk4()
+                                           : IntegratorSettings::dopri5(1e-6, 1e-6);
+    };
     IntegratorSettings s = default_integrator(o);
     if (!a.integrator.empty()) {
-        const IntegratorSettings defaults = *parse_method(a.integrator) == IntegrationMethod::rk4
-                                                ? IntegratorSettings::rk4()
-                                                : IntegratorSettings::dopri5(1e-6, 1e-6);
-        s = defaults;
+        s = start_from(*parse_method(a.integrator));
+    } else if (c.method) {
+        s = start_from(*c.method);
     }
+    if (c.rtol) s.rtol = *c.rtol;
+    if (c.atol) s.atol = *c.atol;
+    if (c.max_step) s.max_step = *c.max_step;
+    if (c.rk4_stability) s.rk4_stability = *c.rk4_stability;
     if (a.rtol > 0) s.rtol = a.rtol;
     if (a.atol > 0) s.atol = a.atol;
     if (a.max_step > 0) s.max_step = a.max_step;
     if (a.rk4_stability == "warn") s.rk4_stability = IntegratorSettings::Rk4Stability::warn;
     if (a.rk4_stability == "off") s.rk4_stability = IntegratorSettings::Rk4Stability::off;
     if (a.rk4_stability == "stop") s.rk4_stability = IntegratorSettings::Rk4Stability::stop;
-    if (auto problem = integrator_problem(s, o)) throw std::invalid_argument(*problem);
+    if (auto problem = integrator_problem(s, o)) {
+        const bool from_case = a.integrator.empty() && c.method;
+        throw std::invalid_argument(
+            *problem + (from_case ? " (integration.method = \"dopri5\" in the case file, with "
+                                    "the equations the command line chose)"
+                                  : ""));
+    }
     return s;
 }
 
@@ -113,6 +131,13 @@ std::string pick(const std::string& from_command_line, const std::string& from_c
 int run_command(const RunArgs& a) {
     // Read and check the whole input before anything runs or is written.
     Job job = read_job(a);
+    // Every run's model options and integrator before anything runs or is written.
+    std::vector<ModelOptions> options;
+    std::vector<IntegratorSettings> integrators;
+    for (const CaseRun& run : job.runs) {
+        options.push_back(options_for(run, a));
+        integrators.push_back(integrator_for(options.back(), run.integration, a));
+    }
     const std::string csv_path = pick(a.csv, job.outputs.csv);
     const std::string listing_path = pick(a.listing, job.outputs.listing);
     const std::string summary_path = pick(a.summary, job.outputs.summary);
@@ -131,9 +156,9 @@ int run_command(const RunArgs& a) {
     bool failed = false;
     int run_number = 0;
     for (const CaseRun& run : job.runs) {
+        const Model model = build_model(run.input, options[static_cast<std::size_t>(run_number)]);
+        const IntegratorSettings& integrator = integrators[static_cast<std::size_t>(run_number)];
         ++run_number;
-        const Model model = build_model(run.input, options_for(run, a));
-        const IntegratorSettings integrator = integrator_for(model.options, a);
         equations.emplace_back(equation_set_name(model.options.equations));
         SummaryRecorder recorder(model);
         progress.begin_run(run_number, model.input.run.end_time);

@@ -254,6 +254,53 @@ TEST(TomlCase, MinimalCaseTakesTheDocumentedDefaults) {
     EXPECT_EQ(c.forebody.aero.moment.alpha, (std::vector<double>{0, 3.14159}));
 }
 
+TEST(TomlCase, IntegrationKeysChooseTheIntegrator) {
+    const CaseIntegration none = parse(kMinimal).runs.at(0).integration;
+    EXPECT_FALSE(none.method || none.rtol || none.atol || none.max_step || none.rk4_stability);
+    const CaseFile f = parse(kMinimal +
+                             "[integration]\nmethod = \"rk4\"\nrtol = 1e-8\natol = 1e-7\n"
+                             "max_step = \"0.5 s\"\nrk4_stability = \"warn\"\n");
+    const CaseIntegration& in = f.runs.at(0).integration;
+    EXPECT_EQ(in.method, IntegrationMethod::rk4);
+    EXPECT_EQ(in.rtol, 1e-8);
+    EXPECT_EQ(in.atol, 1e-7);
+    EXPECT_EQ(in.max_step, 0.5);
+    EXPECT_EQ(in.rk4_stability, IntegratorSettings::Rk4Stability::warn);
+    EXPECT_EQ(parse(kMinimal + "[integration]\nmax_step = 2\n").runs.at(0).integration.max_step,
+              2.0);
+}
+
+TEST(TomlErrors, IntegrationKeysAreChecked) {
+    const auto refused = [](const std::string& table) { return refusal(kMinimal + table); };
+    EXPECT_NE(refused("[integration]\nmethod = \"euler\"\n")
+                  .find("integration.method: expected \"rk4\" (fixed step DT1, DT2) or "
+                        "\"dopri5\" (adaptive, located events), found the string \"euler\""),
+              std::string::npos)
+        << refused("[integration]\nmethod = \"euler\"\n");
+    EXPECT_NE(refused("[integration]\nrtol = -1e-6\n")
+                  .find("integration.rtol: expected a relative tolerance (a number > 0"),
+              std::string::npos);
+    EXPECT_NE(refused("[integration]\natol = 0\n").find("integration.atol: expected"),
+              std::string::npos);
+    EXPECT_NE(refused("[integration]\nmax_step = \"5 ft\"\n").find("integration.max_step: "),
+              std::string::npos);
+    EXPECT_NE(refused("[integration]\nrk4_stability = true\n")
+                  .find("integration.rk4_stability: expected \"stop\", \"warn\" or \"off\""),
+              std::string::npos);
+    EXPECT_NE(refused("[integration]\nmetod = \"rk4\"\n").find("integration.metod"),
+              std::string::npos);
+    // dopri5 cannot run the 1973 call sequence; the message says why, at the key's line.
+    const std::string text =
+        kMinimal + "[model]\nequations = \"1973\"\n[integration]\nmethod = \"dopri5\"\n";
+    const std::string message = refusal(text);
+    EXPECT_NE(message.find("integration.method: expected \"rk4\" under the 1973 call sequence"),
+              std::string::npos)
+        << message;
+    const auto lines = std::count(text.begin(), text.end(), '\n');
+    EXPECT_NE(message.find("t.toml:line " + std::to_string(lines) + ":"), std::string::npos)
+        << message;
+}
+
 TEST(TomlCase, DefaultsFollowTheKeysTheyDefaultTo) {
     const CaseFile f = parse(kMinimal + "print_every = 4\n");
     EXPECT_EQ(f.runs.at(0).input.run.print_every2, 4);
@@ -619,6 +666,9 @@ TEST(TomlDocs, EveryKeyAndSwitchIsDocumented) {
     }
     for (const Unit& u : units())
         EXPECT_NE(doc.find(std::string(u.name)), std::string::npos) << u.name;
+    for (const char* key : {"integration.method", "integration.rtol", "integration.atol",
+                            "integration.max_step", "integration.rk4_stability"})
+        EXPECT_NE(doc.find("`" + std::string(key) + "`"), std::string::npos) << key;
 }
 
 }  // namespace

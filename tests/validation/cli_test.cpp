@@ -180,6 +180,31 @@ TEST_F(Cli, SummaryJsonAndPlots) {
     EXPECT_GT(fs::file_size(dir_ / "again" / "run1_tension.png"), 1000u);
 }
 
+// The case file's [integration] table picks the integrator; the command line wins.
+TEST_F(Cli, CaseFileChoosesTheIntegratorAndTheCommandLineOverridesIt) {
+    const std::string manual =
+        slurp(fs::path(PARALOAD_TEST_DATA) / ".." / "examples" / "sample_manual.toml");
+    ASSERT_NE(manual.find("[integration]"), std::string::npos);
+    std::string rk4 = manual;
+    rk4.replace(rk4.find("method = \"dopri5\""), 17, "method = \"rk4\"   ");
+    std::ofstream(path("rk4.toml")) << rk4;
+    Outcome o = run("run --quiet --stats " + path("rk4.toml") + " --listing " + path("a.lst"));
+    EXPECT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("run 1 stats: rk4, 561 steps"), std::string::npos) << o.err;
+    o = run("run --quiet --stats --integrator dopri5 " + path("rk4.toml") + " --listing " +
+            path("b.lst"));
+    EXPECT_EQ(o.status, 0) << o.err;
+    EXPECT_NE(o.err.find("run 1 stats: dopri5"), std::string::npos) << o.err;
+    // --equations 1973 cannot run the case's dopri5: refused before anything is written.
+    std::ofstream(path("dopri5.toml")) << manual;
+    o = run("run --equations 1973 " + path("dopri5.toml") + " --listing " + path("c.lst"));
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("integration.method = \"dopri5\" in the case file"), std::string::npos)
+        << o.err;
+    EXPECT_FALSE(fs::exists(path("c.lst")));
+    EXPECT_FALSE(fs::exists(path("c.lst.partial")));
+}
+
 TEST_F(Cli, RefusedCaseFileNamesLineAndKey) {
     std::ofstream(path("bad.toml")) << "[forebody]\nmas = 90482.2\n";
     const Outcome o = run("run " + path("bad.toml"));

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <set>
@@ -182,6 +183,7 @@ class RunReader {
         Case& c = run.input;
         read_titles(c.titles);
         read_model(run);
+        read_integration(run);
         read_forebody(c.forebody);
         read_decelerator(c.decelerator);
         read_riser(c.riser);
@@ -503,6 +505,69 @@ class RunReader {
                 run.options.*(sw.member) = *value;
                 run.switches.emplace_back(std::string(sw.name), *value);
             }
+        }
+    }
+
+    // A positive number, or for `dim` time also a string with a unit; absent: nothing.
+    std::optional<double> positive(std::string_view path, Dimension dim, const std::string& what) {
+        const Lookup l = find(path);
+        if (l.node == nullptr) return std::nullopt;
+        std::optional<double> v = number_of(*l.node);
+        std::string error;
+        if (!v && dim != Dimension::dimensionless && l.node->as_string()) {
+            const auto q = parse_quantity(l.node->as_string()->get(), dim);
+            v = q.si;
+            error = q.error;
+        }
+        if (v && *v > 0 && std::isfinite(*v)) return v;
+        add(l.line, l.display,
+            error.empty() ? "expected " + what + ", found " + describe(*l.node) : error);
+        bad(path);
+        return std::nullopt;
+    }
+
+    // One of `names` (a string); absent or not one of them: nothing.
+    std::optional<std::string> choice(std::string_view path, const std::string& expected,
+                                      std::initializer_list<std::string_view> names) {
+        const Lookup l = find(path);
+        if (l.node == nullptr) return std::nullopt;
+        if (const auto* s = l.node->as_string()) {
+            for (std::string_view n : names)
+                if (s->get() == n) return s->get();
+        }
+        add(l.line, l.display, "expected " + expected + ", found " + describe(*l.node));
+        bad(path);
+        return std::nullopt;
+    }
+
+    void read_integration(CaseRun& run) {
+        CaseIntegration& in = run.integration;
+        if (const auto m = choice("integration.method",
+                                  "\"rk4\" (fixed step DT1, DT2) or \"dopri5\" (adaptive, located "
+                                  "events)",
+                                  {"rk4", "dopri5"})) {
+            in.method = parse_method(*m);
+            const Lookup l = find("integration.method");
+            in.method_line = l.line;
+            if (in.method == IntegrationMethod::dopri5 && run.options.lagged_bridle_iteration)
+                add(l.line, l.display,
+                    "expected \"rk4\" under the 1973 call sequence (model.equations = \"1973\" "
+                    "or model.lagged_bridle = true: its right-hand side keeps SUBR's memory "
+                    "between calls, which rejected steps and event searches would corrupt), "
+                    "found \"dopri5\"");
+        }
+        in.rtol = positive("integration.rtol", Dimension::dimensionless,
+                           "a relative tolerance (a number > 0, such as 1e-6)");
+        in.atol = positive("integration.atol", Dimension::dimensionless,
+                           "an absolute tolerance (a number > 0, such as 1e-6)");
+        in.max_step = positive("integration.max_step", Dimension::time,
+                               "a largest step > 0 in s (a number, or a string such as \"0.5 s\")");
+        if (const auto r = choice("integration.rk4_stability",
+                                  "\"stop\", \"warn\" or \"off\" (what a fixed step beyond "
+                                  "RK4's stability limit for the riser does)",
+                                  {"stop", "warn", "off"})) {
+            using S = IntegratorSettings::Rk4Stability;
+            in.rk4_stability = *r == "stop" ? S::stop : *r == "warn" ? S::warn : S::off;
         }
     }
 

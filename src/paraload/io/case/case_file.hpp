@@ -16,12 +16,14 @@
 // array elements and runs counted from 1) and what was expected and found.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "paraload/case.hpp"
+#include "paraload/integrate/integrator_settings.hpp"
 #include "paraload/io/input_error.hpp"
 #include "paraload/model_options.hpp"
 
@@ -33,6 +35,17 @@ struct CaseOutputs {
     std::string csv, listing, summary, plots;
 };
 
+// The [integration] table: the integrator and its tolerances. What is not
+// set follows default_integrator() for the run's equations; the command
+// line's --integrator, --rtol, --atol, --max-step and --rk4-stability win.
+struct CaseIntegration {
+    std::optional<IntegrationMethod> method;
+    std::optional<double> rtol, atol;
+    std::optional<double> max_step;  // [s]
+    std::optional<IntegratorSettings::Rk4Stability> rk4_stability;
+    int method_line = 0;  // the line of integration.method, for messages (0: unset)
+};
+
 struct CaseRun {
     Case input;
     // model.equations' set (default "manual"), then the switches set in the file.
@@ -41,6 +54,7 @@ struct CaseRun {
     // ("elastic-suspension"), in model_switches() order: to re-apply them over
     // another equation set (for_set(), then set_switch() for each).
     std::vector<std::pair<std::string, bool>> switches;
+    CaseIntegration integration;
 };
 
 struct CaseFile {
