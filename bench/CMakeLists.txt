@@ -24,3 +24,11 @@ add_executable(rhs_profile rhs_profile.cpp)
 target_link_libraries(rhs_profile PRIVATE paraload_core)
 target_compile_definitions(rhs_profile PRIVATE
   PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
+
+# The whole command, start-up included (a spawned process per iteration).
+add_executable(command_bench command_bench.cpp)
+target_link_libraries(command_bench PRIVATE benchmark::benchmark)
+target_compile_definitions(command_bench PRIVATE
+  PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>"
+  PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
+add_dependencies(command_bench paraload)
