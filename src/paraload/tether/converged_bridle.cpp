@@ -309,15 +309,40 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         out.passes += spent;
     }
     settle(p, m, g);
-    finish_bridle_angles(p, m, g.legs);
     RiserKinematics r = g.riser;
     riser_rates(r, s, att, m.ends);
-    riser_angles(r, s, m.ends, p.k, p.listing_angles);
+    if (g.configuration == BridleConfiguration::both_legs && !p.listing_angles) {
+        // What the run reads, PHI and the sector limits SIG1, SIG2, from the
+        // last pass's sines and cosines (riser_angles() would form PHI as
+        // pi/2 - THE - NU - CHI: the same angle, to a rounding); CHI, MU and
+        // NU are for the printout (complete_printed_angles()).
+        m.bridle.SIG1 = m.sector1 = std::atan2(g.pull.sin_sig1, g.pull.cos_sig1);
+        m.bridle.SIG2 = m.sector2 = std::atan2(g.pull.sin_sig2, g.pull.cos_sig2);
+        r.PHI = std::atan2(g.pull.sin_phi, g.pull.cos_phi);
+        riser_angle_rates(r, s);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        r.CHI = r.MU = m.bridle.NU = m.ends.LAM = nan;
+        out.printed_angles_pending = true;
+    } else {
+        finish_bridle_angles(p, m, g.legs);
+        riser_angles(r, s, m.ends, p.k, p.listing_angles);
+    }
     const RiserForce force = riser_force(r.LT, m.unstretched_length, r.LTD, m.stiffness, p.damping);
     return solution_from(m, r, force, out);
 }
 
 }  // namespace
+
+void complete_printed_angles(const TetherParams& p, const State& s, TetherSolution& w) {
+    if (!w.printed_angles_pending) return;
+    // As finish_bridle_angles() and riser_angles() form them.
+    const Vector2 c = Vector2(w.ends.ABAR, w.ends.BBAR).normalized();
+    w.ends.LAM = std::atan2(c.y(), c.x());
+    const double phi = w.riser.PHI;
+    riser_angles(w.riser, s, w.ends, p.k, p.listing_angles);
+    w.riser.PHI = phi;  // the one the run saw
+    w.printed_angles_pending = false;
+}
 
 TetherSolution solve_converged_bridle(const TetherParams& p, const State& s, const Attitudes& att,
                                       TetherMemory& m, const IterationPolicy& policy) {

@@ -62,9 +62,13 @@ void riser_angles(RiserKinematics& r, const State& s, const RiserEnds& e, const 
         r.MU = std::remainder(-k.half_pi - d.pitch - e.NUP - r.CHI, 2 * k.pi);
         r.PHI = std::remainder(k.half_pi - f.pitch - e.LAM - r.CHI, 2 * k.pi);
     }
+    riser_angle_rates(r, s);
+}
+
+void riser_angle_rates(RiserKinematics& r, const State& s) {
     r.CHID = (r.B * r.AD - r.A * r.BD) / (r.LT * r.LT);
-    r.MUD = -d.pitch_rate - r.CHID;
-    r.PHID = -f.pitch_rate - r.CHID;
+    r.MUD = -s.decelerator.pitch_rate - r.CHID;
+    r.PHID = -s.forebody.pitch_rate - r.CHID;
 }
 
 RiserKinematics riser_kinematics(const State& s, const Attitudes& a, const RiserEnds& e,

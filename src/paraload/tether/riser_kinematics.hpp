@@ -56,6 +56,8 @@ void riser_from(RiserKinematics& r, const DeceleratorEnd& end, const Attitudes& 
 void riser_rates(RiserKinematics& r, const State& s, const Attitudes& att, const RiserEnds& ends);
 void riser_angles(RiserKinematics& r, const State& s, const RiserEnds& ends,
                   const AngleConstants& k, bool listing_angles);
+// The rates alone (riser_angles() forms them too): CHID, MUD, PHID.
+void riser_angle_rates(RiserKinematics& r, const State& s);
 
 // Eqs. 29-32.
 struct RiserLever {

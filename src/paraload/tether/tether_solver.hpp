@@ -95,6 +95,11 @@ struct TetherSolution {
     // the line between them, which the manual's bridle does not model.
     bool behind_bridle = false;
     bool tension_out_of_table = false;  // TENS beyond the KKS table
+    // Converged solve with both legs taut: the angles only the printout
+    // reads, CHI, MU and the confluence point's angle LAM (= NU), are not
+    // formed (NaN) until complete_printed_angles(); PHI, its rate and the
+    // sector limits, which the run's events read, are.
+    bool printed_angles_pending = false;
 };
 
 // Solves the riser at state `s`. `memory` is read and updated (lagged) or
@@ -106,5 +111,10 @@ struct TetherSolution {
 TetherSolution solve_tether(const TetherParams& p, const State& s, const Attitudes& att,
                             TetherMemory& memory, const IterationPolicy& policy,
                             BodyState* decelerator);
+
+// Forms the angles a converged solution leaves pending (see
+// TetherSolution::printed_angles_pending) for the state `s` it was solved
+// at, exactly as the solve formed them before; nothing otherwise.
+void complete_printed_angles(const TetherParams& p, const State& s, TetherSolution& w);
 
 }  // namespace paraload
