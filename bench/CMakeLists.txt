@@ -27,7 +27,7 @@ target_compile_definitions(rhs_profile PRIVATE
 
 # The whole command, start-up included (a spawned process per iteration).
 add_executable(command_bench command_bench.cpp)
-target_link_libraries(command_bench PRIVATE benchmark::benchmark)
+target_link_libraries(command_bench PRIVATE paraload_core benchmark::benchmark)
 target_compile_definitions(command_bench PRIVATE
   PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>"
   PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")

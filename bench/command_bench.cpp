@@ -10,8 +10,16 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <ostream>
+#include <streambuf>
 #include <string>
 #include <vector>
+
+#include "paraload/dynamics/model.hpp"
+#include "paraload/io/deck/deck_reader.hpp"
+#include "paraload/io/output/csv_writer.hpp"
+#include "paraload/io/output/listing_writer.hpp"
+#include "paraload/run/run_control.hpp"
 
 extern char** environ;
 
@@ -67,6 +75,37 @@ void BM_ParaloadRunSampleAllOutputs(benchmark::State& state) {
                             "/dev/null"});
 }
 
+// The parts of the command in-process (warm): reading the deck, the run,
+// writing its listing and its CSV to a stream that discards them.
+class NullBuffer : public std::streambuf {
+  protected:
+    int overflow(int c) override { return c; }
+    std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
+void BM_ReadSampleDeck(benchmark::State& state) {
+    for (auto _ : state) benchmark::DoNotOptimize(paraload::read_deck_file(kDeck));
+}
+void BM_WriteSampleListing(benchmark::State& state) {
+    const paraload::Case c = paraload::read_deck_file(kDeck).runs.at(0);
+    const paraload::Model m = paraload::build_model(c, paraload::ModelOptions::listing_1973());
+    const paraload::RunResult r = paraload::run_case(m, 1);
+    NullBuffer null;
+    std::ostream out(&null);
+    for (auto _ : state) paraload::write_listing(out, c, r);
+}
+void BM_WriteSampleCsv(benchmark::State& state) {
+    const paraload::Case c = paraload::read_deck_file(kDeck).runs.at(0);
+    const paraload::Model m = paraload::build_model(c, paraload::ModelOptions::listing_1973());
+    const paraload::RunResult r = paraload::run_case(m, 1);
+    NullBuffer null;
+    std::ostream out(&null);
+    for (auto _ : state) paraload::write_csv_rows(out, r);
+}
+
+BENCHMARK(BM_ReadSampleDeck)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WriteSampleListing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WriteSampleCsv)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SpawnTrue)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParaloadVersion)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParaloadRunSample1973)->UseRealTime()->Unit(benchmark::kMillisecond);
