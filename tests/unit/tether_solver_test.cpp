@@ -296,5 +296,61 @@ TEST(TetherSolver, SlackRiserGivesNoTensionAndNoDamping) {
     }
 }
 
+// ---- The converged solve's shortcuts and its failure ---------------------
+
+Model sample_manual() {
+    const Deck deck = read_deck_file(PARALOAD_TEST_DATA "/validation/data/sample.deck");
+    return build_model(deck.runs.at(0), ModelOptions::manual());
+}
+
+TEST(TetherSolver, ConstantSpringTableNeedsNoSubstitution) {
+    // A table whose KKS varies by 1e-12 relative takes the substitution;
+    // the constant one gives K before the tension. Same answer.
+    const Model manual = sample_manual();
+    const Sample s{manual, initial_state(manual)};
+    TetherParams varying = manual.tether;
+    varying.line_stiffness.y.back() *= 1. + 1e-12;
+    const Attitudes att = attitudes_of(s.state);
+    TetherMemory a = manual.reference, b = manual.reference;
+    const TetherSolution constant =
+        solve_tether(manual.tether, s.state, att, a, IterationPolicy::converged(), nullptr);
+    const TetherSolution substituted =
+        solve_tether(varying, s.state, att, b, IterationPolicy::converged(), nullptr);
+    EXPECT_TRUE(constant.converged);
+    EXPECT_TRUE(substituted.converged);
+    EXPECT_EQ(constant.line_stiffness, manual.tether.line_stiffness.y.front());
+    EXPECT_NEAR(substituted.tension, constant.tension, 1e-6);
+    EXPECT_NEAR(substituted.stiffness, constant.stiffness, 1e-5);
+    EXPECT_FALSE(constant.tension_out_of_table);
+    // A table ending below the tension: flagged as lookup() flags it.
+    TetherParams short_table = manual.tether;
+    short_table.line_stiffness.x.back() = 0.5 * constant.tension;
+    TetherMemory c = manual.reference;
+    EXPECT_TRUE(solve_tether(short_table, s.state, att, c, IterationPolicy::converged(), nullptr)
+                    .tension_out_of_table);
+}
+
+TEST(TetherSolver, ConvergedNonConvergenceCountsBothAttempts) {
+    // Two passes allowed: the Newton-started iteration and then the plain
+    // one run out of them (the sample's first call needs 3 and 4), and the
+    // passes of both are reported.
+    const Model manual = sample_manual();
+    const Sample s{manual, initial_state(manual)};
+    IterationPolicy short_policy = IterationPolicy::converged();
+    short_policy.max_passes = 2;
+    TetherMemory m = manual.reference;
+    const TetherSolution t =
+        solve_tether(manual.tether, s.state, attitudes_of(s.state), m, short_policy, nullptr);
+    EXPECT_FALSE(t.converged);
+    EXPECT_EQ(t.passes, 4);
+    EXPECT_TRUE(std::isfinite(t.tension));
+    // With its 40 the Newton-started one converges alone.
+    TetherMemory again = manual.reference;
+    const TetherSolution ok = solve_tether(manual.tether, s.state, attitudes_of(s.state), again,
+                                           IterationPolicy::converged(), nullptr);
+    EXPECT_TRUE(ok.converged);
+    EXPECT_EQ(ok.passes, 3);
+}
+
 }  // namespace
 }  // namespace paraload
