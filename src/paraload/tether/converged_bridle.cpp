@@ -237,7 +237,7 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
         stretch_map(c, m, u, tension, out.tension_out_of_table, g);
         out.passes = pass;
         out.line_stiffness = g.ks;
-        if (!g.next.allFinite() || !std::isfinite(g.tension)) {
+        if (!g.next.template head<N>().allFinite() || !std::isfinite(g.tension)) {
             // An extrapolated iterate left the geometry (a leg or line
             // stretched past its triangle): step back to the last plain
             // image and go on without the acceleration's history. From a
@@ -254,7 +254,9 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
         }
         tension = g.tension;
         last_plain = g.next;
-        if ((g.next - u).template lpNorm<Eigen::Infinity>() <= policy.stretch_tolerance) break;
+        if ((g.next - u).template head<N>().template lpNorm<Eigen::Infinity>() <=
+            policy.stretch_tolerance)
+            break;
         if (pass >= max_passes) {
             out.converged = false;
             break;
@@ -278,7 +280,7 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
             u = image;
         else
             u.template head<N>() = anderson.next(u.template head<N>(), image.template head<N>());
-        accelerated = u != g.next;
+        accelerated = u.template head<N>() != g.next.template head<N>();
     }
     out.behind_bridle = g.behind_bridle;
     return g;
@@ -328,7 +330,8 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         riser_angles(r, s, m.ends, p.k, p.listing_angles);
     }
     const RiserForce force = riser_force(r.LT, m.unstretched_length, r.LTD, m.stiffness, p.damping);
-    return solution_from(m, r, force, out);
+    solution_from(m, r, force, out);
+    return out;
 }
 
 }  // namespace

@@ -35,8 +35,8 @@ void apply_configuration(const TetherParams& p, TetherMemory& m, BridleConfigura
     }
 }
 
-TetherSolution solution_from(const TetherMemory& m, const RiserKinematics& r,
-                             const RiserForce& force, TetherSolution out) {
+void solution_from(const TetherMemory& m, const RiserKinematics& r, const RiserForce& force,
+                   TetherSolution& out) {
     out.riser = r;
     out.ends = m.ends;
     out.tension = force.tension;
@@ -46,7 +46,6 @@ TetherSolution solution_from(const TetherMemory& m, const RiserKinematics& r,
     out.sector1 = m.sector1;
     out.sector2 = m.sector2;
     out.configuration = m.configuration;
-    return out;
 }
 
 }  // namespace paraload

@@ -15,8 +15,9 @@ namespace paraload {
 void apply_configuration(const TetherParams& p, TetherMemory& m, BridleConfiguration choice,
                          double ks, double kphi);
 
-// The solution as SUBR leaves it in `m`, with the riser `r` and its force.
-TetherSolution solution_from(const TetherMemory& m, const RiserKinematics& r,
-                             const RiserForce& force, TetherSolution out);
+// The solution as SUBR leaves it in `m`, with the riser `r` and its force,
+// into `out` (whose passes and flags the solve has set).
+void solution_from(const TetherMemory& m, const RiserKinematics& r, const RiserForce& force,
+                   TetherSolution& out);
 
 }  // namespace paraload

@@ -126,7 +126,8 @@ TetherSolution solve_listing(const TetherParams& p, const State& s_in, const Att
         // DABS(PHI-PHIB).GT..0083 (the OCR's PHID is PHIB)
         if (std::fabs(r.PHI - phi_before) <= policy.phi_tolerance) break;
     }
-    return solution_from(m, r, force, out);
+    solution_from(m, r, force, out);
+    return out;
 }
 
 }  // namespace
