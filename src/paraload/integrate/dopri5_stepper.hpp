@@ -23,26 +23,22 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
 #include "paraload/integrate/state_vector.hpp"
+#include "paraload/integrate/tolerance_norm.hpp"
 
 namespace paraload {
 
 class Dopri5Stepper {
   public:
-    Dopri5Stepper(double rtol, double atol) : rtol_(rtol), atol_(atol) {}
+    static constexpr int kOrder = 5;
+
+    Dopri5Stepper(double rtol, double atol) : norm_(rtol, atol) {}
 
     // The tolerance of component i (positions and angles: 0-5; rates: 6-11).
-    double scale(std::size_t i, double a, double b) const {
-        return i < 6 ? atol_ : atol_ + rtol_ * std::max(std::fabs(a), std::fabs(b));
-    }
+    double scale(std::size_t i, double a, double b) const { return norm_.scale(i, a, b); }
 
     // RMS over components of v_i / scale_i, the scale taken at x and y.
     double norm(const StateVector& v, const StateVector& x, const StateVector& y) const {
-        double sum = 0;
-        for (std::size_t i = 0; i < v.size(); ++i) {
-            const double r = v[i] / scale(i, x[i], y[i]);
-            sum += r * r;
-        }
-        return std::sqrt(sum / static_cast<double>(v.size()));
+        return norm_(v, x, y);
     }
 
     // One trial step of size h from (t, x) with dx/dt = dxdt there. Six
@@ -143,7 +139,7 @@ class Dopri5Stepper {
   private:
     static constexpr double kSafe = 0.9, kFac1 = 0.2, kFac2 = 10., kBeta = 0.08;
     static constexpr double kExpo1 = 0.2 - kBeta * 0.75;
-    double rtol_, atol_;
+    ToleranceNorm norm_;
     double facold_ = 1e-4;
     bool last_rejected_ = false;
     boost::numeric::odeint::runge_kutta_dopri5<StateVector> stepper_;

@@ -8,6 +8,11 @@
 //   every discontinuity of the right-hand side located and stepped to
 //   (pure sequence only: the 1973 right-hand side keeps state between
 //   calls, which rejected steps and event searches would corrupt).
+// - ros34pw2: the Rosenbrock-W method ROS34PW2 (Rang & Angermann 2005;
+//   linearly implicit, order 3, L-stable) with a differenced Jacobian and
+//   the same events, rows and peak location as dopri5 (pure sequence only,
+//   for the same reason). For runs whose step an explicit method's
+//   stability holds (docs/numerics.md, "ros34pw2").
 #pragma once
 
 #include <optional>
@@ -18,12 +23,12 @@
 
 namespace paraload {
 
-enum class IntegrationMethod { rk4, dopri5 };
+enum class IntegrationMethod { rk4, dopri5, ros34pw2 };
 
 struct IntegratorSettings {
     IntegrationMethod method = IntegrationMethod::rk4;
 
-    // dopri5 only. The local error estimate of each step must satisfy, for
+    // dopri5 and ros34pw2. The local error estimate of each step must satisfy, for
     // every component i of the packed state,
     //   |err_i| <= atol                             (positions [m], angles [rad])
     //   |err_i| <= atol + rtol * max(|v_i|, |v_i'|) (rates [m/s], [rad/s])
@@ -42,6 +47,9 @@ struct IntegratorSettings {
     // on the dense output (a few evaluations each); otherwise the peak is
     // the largest at a step end, event or printed row.
     bool locate_peak_tension = true;
+    // ros34pw2 only: a differenced Jacobian is reused for at most this many
+    // accepted steps (and refreshed after a rejected step or an event).
+    long jacobian_age = 8;
 
     // rk4 only: the riser's stability (docs/numerics.md, "Fixed-step
     // stability"). Before the run, a warning when the stiffest riser mode
@@ -69,6 +77,11 @@ struct IntegratorSettings {
         s.max_step = max_step;
         return s;
     }
+    static IntegratorSettings ros34pw2(double rtol, double atol, double max_step = 1.0) {
+        IntegratorSettings s = dopri5(rtol, atol, max_step);
+        s.method = IntegrationMethod::ros34pw2;
+        return s;
+    }
 };
 
 // The recommended settings for a model: rk4 for the 1973 listing sequence
@@ -83,25 +96,26 @@ IntegratorSettings default_integrator(const ModelOptions& options);
 std::optional<std::string> integrator_problem(const IntegratorSettings& s,
                                               const ModelOptions& options);
 
-std::string_view method_name(IntegrationMethod m);  // "rk4", "dopri5"
+std::string_view method_name(IntegrationMethod m);  // "rk4", "dopri5", "ros34pw2"
 std::optional<IntegrationMethod> parse_method(std::string_view name);
 
 // What a run's integration cost (the --stats data).
 struct IntegratorStats {
     IntegrationMethod method = IntegrationMethod::rk4;
     long accepted_steps = 0;
-    long rejected_steps = 0;  // dopri5: error too large, or a non-finite stage
+    long rejected_steps = 0;  // adaptive: error too large, or a non-finite stage
     // Right-hand-side evaluations, all of them and by purpose (the parts
     // add up to `evaluations`, which equals RunResult::rhs_evaluations).
     long evaluations = 0;
-    long step_evaluations = 0;   // the integrator's stages (and the initial one)
-    long event_evaluations = 0;  // locating events on the dense output
-    long peak_evaluations = 0;   // locating the peak tension
-    long print_evaluations = 0;  // printed blocks
-    long events = 0;             // RunResult::events.size()
-    double smallest_step = 0;    // [s], accepted steps (0 if none)
-    double largest_step = 0;     // [s]
-    double wall_time = 0;        // [s], run_case from start to end
+    long step_evaluations = 0;      // the integrator's stages (and the initial one)
+    long event_evaluations = 0;     // locating events on the dense output
+    long peak_evaluations = 0;      // locating the peak tension
+    long print_evaluations = 0;     // printed blocks
+    long jacobian_evaluations = 0;  // ros34pw2: differencing the Jacobian (12 each)
+    long events = 0;                // RunResult::events.size()
+    double smallest_step = 0;       // [s], accepted steps (0 if none)
+    double largest_step = 0;        // [s]
+    double wall_time = 0;           // [s], run_case from start to end
 };
 
 }  // namespace paraload

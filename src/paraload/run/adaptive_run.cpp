@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "paraload/dynamics/initial_state.hpp"
 #include "paraload/integrate/dopri5_stepper.hpp"
 #include "paraload/integrate/event_location.hpp"
+#include "paraload/integrate/ros34pw2_stepper.hpp"
 #include "paraload/integrate/state_vector.hpp"
 #include "paraload/run/print_record_builder.hpp"
 #include "paraload/run/print_schedule.hpp"
@@ -25,6 +27,10 @@
 namespace paraload::run_internal {
 namespace {
 
+// The run with either adaptive stepper (Dopri5Stepper, Ros34pw2Stepper):
+// both give try_step, state_at, segment, after_accept/after_reject/restart,
+// norm and kOrder; the rest of the run is the same code.
+template <typename Stepper>
 class AdaptiveRun {
   public:
     AdaptiveRun(const Model& m, const IntegratorSettings& s, const StepObserver* observer,
@@ -36,7 +42,7 @@ class AdaptiveRun {
           diag_(result, m),
           rc_(m.input.run),
           rcs_params_(m.input.reaction_control),
-          stepper_(s.rtol, s.atol),
+          stepper_(make_stepper(s)),
           prints_(m.input.run),
           stops_(known_stops(m)) {
         rcs_active_ = m.options.reaction_control && rcs_params_.max_torque != 0.;
@@ -46,6 +52,13 @@ class AdaptiveRun {
 
   private:
     using Phase = ReactionControlState::Phase;
+
+    static Stepper make_stepper(const IntegratorSettings& s) {
+        if constexpr (std::is_same_v<Stepper, Ros34pw2Stepper>)
+            return Stepper(s.rtol, s.atol, s.jacobian_age);
+        else
+            return Stepper(s.rtol, s.atol);
+    }
 
     // One evaluation of the right-hand side with the current phase.
     void eval(double t, const StateVector& x, Evaluation& e, long& counter) {
@@ -110,7 +123,7 @@ class AdaptiveRun {
     RunDiagnostics diag_;
     const RunControl& rc_;
     const ReactionControl& rcs_params_;
-    Dopri5Stepper stepper_;
+    Stepper stepper_;
     PrintSchedule prints_;
     std::vector<Stop> stops_;
     std::size_t next_stop_index_ = 0;
@@ -131,7 +144,7 @@ class AdaptiveRun {
     struct PeakSample {
         double t;
         double tension;
-        Dopri5Stepper::Segment segment;  // the step that ended at t
+        typename Stepper::Segment segment;  // the step that ended at t
     };
     std::vector<PeakSample> samples_;
     // A located event the next step ends at.
@@ -144,7 +157,8 @@ class AdaptiveRun {
     } target_;
 };
 
-double AdaptiveRun::next_stop() const {
+template <typename Stepper>
+double AdaptiveRun<Stepper>::next_stop() const {
     double stop = rc_.end_time;
     if (next_stop_index_ < stops_.size()) stop = std::min(stop, stops_[next_stop_index_].time);
     if (rcs_active_ && rcs_.phase == Phase::ramp)
@@ -153,8 +167,9 @@ double AdaptiveRun::next_stop() const {
     return stop;
 }
 
-AdaptiveRun::Detection AdaptiveRun::detect(double t0, const StateVector& x0, const Evaluation& e0,
-                                           double t1, const StateVector& x1, const Evaluation& e1) {
+template <typename Stepper>
+auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evaluation& e0, double t1,
+                                  const StateVector& x1, const Evaluation& e1) -> Detection {
     Detection best;
     const double tol = set_.event_time_tolerance;
     IntegratorStats& st = result_.stats;
@@ -234,14 +249,16 @@ AdaptiveRun::Detection AdaptiveRun::detect(double t0, const StateVector& x0, con
     return best;
 }
 
-void AdaptiveRun::observe_state() {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::observe_state() {
     update_peak(t_, e_.tether.tension);
     if (observer_ && observer_->on_step) observer_->on_step(t_, unpack(x_), e_);
 }
 
 // Rows due at the current time (within the schedule's rounding), from the
 // current evaluation; rows inside a step are written by accept().
-void AdaptiveRun::print_due() {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::print_due() {
     while (prints_.next() <= t_ + prints_.tolerance()) {
         result_.blocks.push_back(build_print_record(m_, t_, unpack(x_), e_));
         prints_.advance();
@@ -253,7 +270,8 @@ void AdaptiveRun::print_due() {
 // one, the maximum lies within the two steps around it; Brent's method on
 // their stored dense output finds it, if a parabola through the three
 // says it may exceed the peak so far.
-void AdaptiveRun::refine_peak() {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::refine_peak() {
     if (!set_.locate_peak_tension || samples_.size() < 3) return;
     const PeakSample& a = samples_[samples_.size() - 3];
     const PeakSample& b = samples_[samples_.size() - 2];
@@ -283,7 +301,8 @@ void AdaptiveRun::refine_peak() {
     update_peak(r.first, -r.second);
 }
 
-void AdaptiveRun::restart() {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::restart() {
     samples_.clear();
     eval(t_, x_, e_, result_.stats.step_evaluations);
     diag_.check(t_, e_);
@@ -291,7 +310,8 @@ void AdaptiveRun::restart() {
     stepper_.restart();
 }
 
-void AdaptiveRun::apply_state_event(Found what) {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::apply_state_event(Found what) {
     const ReactionControlState before = rcs_;
     const double rate = x_[8];
     const double tor = rcs_params_.max_torque;
@@ -324,7 +344,9 @@ void AdaptiveRun::apply_state_event(Found what) {
 }
 
 // The riser and bridle events between two evaluations, at time t.
-bool AdaptiveRun::record_tether_events(const Evaluation& from, const Evaluation& to, double t) {
+template <typename Stepper>
+bool AdaptiveRun<Stepper>::record_tether_events(const Evaluation& from, const Evaluation& to,
+                                                double t) {
     bool changed = false;
     if (riser_slack(from) != riser_slack(to)) {
         result_.events.push_back(riser_event(t, riser_slack(to), true));
@@ -340,7 +362,8 @@ bool AdaptiveRun::record_tether_events(const Evaluation& from, const Evaluation&
 // From the accepted state just before a located riser or bridle event,
 // across the bracket (at most the event tolerance) with an Euler step to
 // its first time on the far side; the integration restarts there.
-void AdaptiveRun::hop(double after) {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::hop(double after) {
     const Evaluation before = e_;
     if (after > t_) {
         StateVector xb = x_;
@@ -359,7 +382,8 @@ void AdaptiveRun::hop(double after) {
     if (record_tether_events(before, e_, t_)) stepper_.restart();
 }
 
-void AdaptiveRun::fail(double t, const char* code, const std::string& what) {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::fail(double t, const char* code, const std::string& what) {
     std::ostringstream o;
     o << "numerical failure at T = " << t << " s: " << what
       << "; last accepted state, at T = " << t_ << " s: " << format_state(unpack(x_))
@@ -370,7 +394,8 @@ void AdaptiveRun::fail(double t, const char* code, const std::string& what) {
     ended_ = true;
 }
 
-void AdaptiveRun::finish(EndReason why) {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::finish(EndReason why) {
     print_due();
     result_.end_reason = why;
     if (why == EndReason::end_altitude)
@@ -386,8 +411,9 @@ void AdaptiveRun::finish(EndReason why) {
 
 // Makes (t1, x1) the current state after an accepted step: the rows inside
 // the step from its dense output, the warnings its stages raised, the peak.
-void AdaptiveRun::accept(double t1, const StateVector& x1, const Evaluation& e1,
-                         const StateVector& d1) {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::accept(double t1, const StateVector& x1, const Evaluation& e1,
+                                  const StateVector& d1) {
     IntegratorStats& st = result_.stats;
     const double h = t1 - t_;
     ++st.accepted_steps;
@@ -420,9 +446,11 @@ void AdaptiveRun::accept(double t1, const StateVector& x1, const Evaluation& e1,
     observe_state();
 }
 
-void AdaptiveRun::run() {
+template <typename Stepper>
+void AdaptiveRun<Stepper>::run() {
     IntegratorStats& st = result_.stats;
-    st.method = IntegrationMethod::dopri5;
+    st.method = std::is_same_v<Stepper, Ros34pw2Stepper> ? IntegrationMethod::ros34pw2
+                                                         : IntegrationMethod::dopri5;
     result_.geometry = initial_geometry_report(m_);
     t_ = rc_.start_time;
     x_ = pack(initial_state(m_));
@@ -464,16 +492,29 @@ void AdaptiveRun::run() {
         const double dm = std::max(d1, d2);
         const double h1 = !std::isfinite(dm) ? 1e-6
                           : dm <= 1e-15      ? std::max(1e-6, h0 * 1e-3)
-                                             : std::pow(0.01 / dm, 0.2);
+                                             : std::pow(0.01 / dm, 1. / Stepper::kOrder);
         h_ = std::min({100. * h0, h1, max_step});
     }
 
-    auto system = [&](const StateVector& xv, StateVector& dxdt, double ts) {
-        eval(ts, xv, stage_, st.step_evaluations);
-        if (!stage_fault_) stage_fault_ = fault_of(stage_);
-        if (stage_.out_of_range || !stage_.tether.converged) flagged_.emplace_back(ts, stage_);
-        dxdt = derivative(unpack(xv), stage_.acceleration);
-    };
+    // The stages (warnings and faults reported with the step) and, for
+    // ros34pw2, the Jacobian's differenced evaluations (counted apart; the
+    // perturbed states are not the solution's, so only their faults count).
+    struct StageSystem {
+        AdaptiveRun& run;
+        void operator()(const StateVector& xv, StateVector& dxdt, double ts) {
+            run.eval(ts, xv, run.stage_, run.result_.stats.step_evaluations);
+            if (!run.stage_fault_) run.stage_fault_ = fault_of(run.stage_);
+            if (run.stage_.out_of_range || !run.stage_.tether.converged)
+                run.flagged_.emplace_back(ts, run.stage_);
+            dxdt = derivative(unpack(xv), run.stage_.acceleration);
+        }
+        void differenced(const StateVector& xv, StateVector& dxdt, double ts) {
+            Evaluation e{};
+            run.eval(ts, xv, e, run.result_.stats.jacobian_evaluations);
+            if (!run.stage_fault_) run.stage_fault_ = fault_of(e);
+            dxdt = derivative(unpack(xv), e.acceleration);
+        }
+    } system{*this};
 
     const double tol = set_.event_time_tolerance;
     StateVector x1{}, d1{};
@@ -570,8 +611,8 @@ void AdaptiveRun::run() {
     }
     diag_.finish();
     st.events = static_cast<long>(result_.events.size());
-    st.evaluations =
-        st.step_evaluations + st.event_evaluations + st.peak_evaluations + st.print_evaluations;
+    st.evaluations = st.step_evaluations + st.event_evaluations + st.peak_evaluations +
+                     st.print_evaluations + st.jacobian_evaluations;
     result_.rhs_evaluations = st.evaluations;
 }
 
@@ -579,8 +620,13 @@ void AdaptiveRun::run() {
 
 void run_adaptive(const Model& m, const IntegratorSettings& settings, const StepObserver* observer,
                   RunResult& result) {
-    AdaptiveRun run(m, settings, observer, result);
-    run.run();
+    if (settings.method == IntegrationMethod::ros34pw2) {
+        AdaptiveRun<Ros34pw2Stepper> run(m, settings, observer, result);
+        run.run();
+    } else {
+        AdaptiveRun<Dopri5Stepper> run(m, settings, observer, result);
+        run.run();
+    }
 }
 
 }  // namespace paraload::run_internal
