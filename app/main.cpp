@@ -60,13 +60,15 @@ void add_run_options(CLI::App* cmd, RunArgs& run) {
     cmd->add_option("--integrator", run.integrator,
                     "rk4: fixed step DT1/DT2 (the default, and the only one, with the 1973 call "
                     "sequence); dopri5: adaptive Dormand-Prince 5(4) with located events (the "
-                    "default under the manual equations); docs/numerics.md")
-        ->check(CLI::IsMember({"rk4", "dopri5"}));
-    cmd->add_option("--rtol", run.rtol, "dopri5: relative tolerance (default 1e-6)")
+                    "default under the manual equations); ros34pw2: adaptive Rosenbrock-W, "
+                    "order 3, L-stable, with located events (fewest evaluations at loose "
+                    "tolerances such as 1e-4); docs/numerics.md")
+        ->check(CLI::IsMember({"rk4", "dopri5", "ros34pw2"}));
+    cmd->add_option("--rtol", run.rtol, "dopri5, ros34pw2: relative tolerance (default 1e-6)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--atol", run.atol, "dopri5: absolute tolerance (default 1e-6)")
+    cmd->add_option("--atol", run.atol, "dopri5, ros34pw2: absolute tolerance (default 1e-6)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--max-step", run.max_step, "dopri5: largest step [s] (default 1)")
+    cmd->add_option("--max-step", run.max_step, "dopri5, ros34pw2: largest step [s] (default 1)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--rk4-stability", run.rk4_stability,
                     "rk4: what to do when DT is beyond RK4's stability limit for the riser: "

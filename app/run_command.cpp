@@ -80,6 +80,7 @@ ModelOptions options_for(const CaseRun& run, const RunArgs& a) {
 IntegratorSettings integrator_for(const ModelOptions& o, const CaseIntegration& c,
                                   const RunArgs& a) {
     const auto start_from = [](IntegrationMethod m) {
+        if (m == IntegrationMethod::ros34pw2) return IntegratorSettings::ros34pw2(1e-6, 1e-6);
         return m == IntegrationMethod::rk4 ? IntegratorSettings::rk4()
                                            : IntegratorSettings::dopri5(1e-6, 1e-6);
     };
@@ -102,21 +103,26 @@ IntegratorSettings integrator_for(const ModelOptions& o, const CaseIntegration& 
     if (auto problem = integrator_problem(s, o)) {
         const bool from_case = a.integrator.empty() && c.method;
         throw std::invalid_argument(
-            *problem + (from_case ? " (integration.method = \"dopri5\" in the case file, with "
-                                    "the equations the command line chose)"
-                                  : ""));
+            *problem + (from_case
+                            ? " (integration.method = \"" + std::string(method_name(s.method)) +
+                                  "\" in the case file, with the equations the command "
+                                  "line chose)"
+                            : std::string()));
     }
     return s;
 }
 
 void print_stats(std::ostream& out, int run, const RunResult& r) {
     const IntegratorStats& s = r.stats;
+    const std::string jacobian = s.method == IntegrationMethod::ros34pw2
+                                     ? ", " + std::to_string(s.jacobian_evaluations) + " Jacobian"
+                                     : std::string();
     out << "run " << run << " stats: " << method_name(s.method) << ", " << s.accepted_steps
         << " steps (" << s.rejected_steps << " rejected, from " << s.smallest_step << " to "
         << s.largest_step << " s), " << s.evaluations << " evaluations (" << s.step_evaluations
         << " steps, " << s.event_evaluations << " events, " << s.peak_evaluations << " peak, "
-        << s.print_evaluations << " printing), " << s.events << " events, " << s.wall_time
-        << " s wall time\n";
+        << s.print_evaluations << " printing" << jacobian << "), " << s.events << " events, "
+        << s.wall_time << " s wall time\n";
     for (const Event& e : r.events)
         out << "  event at T = " << e.time << " s: " << event_kind_name(e.kind) << ": "
             << e.description << (e.located ? "" : " (to one step)") << '\n';

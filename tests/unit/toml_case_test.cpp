@@ -273,8 +273,9 @@ TEST(TomlCase, IntegrationKeysChooseTheIntegrator) {
 TEST(TomlErrors, IntegrationKeysAreChecked) {
     const auto refused = [](const std::string& table) { return refusal(kMinimal + table); };
     EXPECT_NE(refused("[integration]\nmethod = \"euler\"\n")
-                  .find("integration.method: expected \"rk4\" (fixed step DT1, DT2) or "
-                        "\"dopri5\" (adaptive, located events), found the string \"euler\""),
+                  .find("integration.method: expected \"rk4\" (fixed step DT1, DT2), "
+                        "\"dopri5\" (adaptive, located events) or \"ros34pw2\" (adaptive, "
+                        "linearly implicit, located events), found the string \"euler\""),
               std::string::npos)
         << refused("[integration]\nmethod = \"euler\"\n");
     EXPECT_NE(refused("[integration]\nrtol = -1e-6\n")

@@ -543,18 +543,20 @@ class RunReader {
     void read_integration(CaseRun& run) {
         CaseIntegration& in = run.integration;
         if (const auto m = choice("integration.method",
-                                  "\"rk4\" (fixed step DT1, DT2) or \"dopri5\" (adaptive, located "
+                                  "\"rk4\" (fixed step DT1, DT2), \"dopri5\" (adaptive, located "
+                                  "events) or \"ros34pw2\" (adaptive, linearly implicit, located "
                                   "events)",
-                                  {"rk4", "dopri5"})) {
+                                  {"rk4", "dopri5", "ros34pw2"})) {
             in.method = parse_method(*m);
             const Lookup l = find("integration.method");
             in.method_line = l.line;
-            if (in.method == IntegrationMethod::dopri5 && run.options.lagged_bridle_iteration)
+            if (in.method != IntegrationMethod::rk4 && run.options.lagged_bridle_iteration)
                 add(l.line, l.display,
                     "expected \"rk4\" under the 1973 call sequence (model.equations = \"1973\" "
                     "or model.lagged_bridle = true: its right-hand side keeps SUBR's memory "
                     "between calls, which rejected steps and event searches would corrupt), "
-                    "found \"dopri5\"");
+                    "found \"" +
+                        *m + "\"");
         }
         in.rtol = positive("integration.rtol", Dimension::dimensionless,
                            "a relative tolerance (a number > 0, such as 1e-6)");
