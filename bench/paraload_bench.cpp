@@ -3,7 +3,7 @@
 // "Speed"). Each run reports its evaluations, steps and the wall time per
 // evaluation as counters.
 //
-//   build-ode/bench/paraload_bench --benchmark_repetitions=9
+//   build-speed/bench/paraload_bench --benchmark_repetitions=7
 //       --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
