@@ -139,7 +139,13 @@ void append_e(std::string& out, double v, int width, int decimals) {
     const std::size_t e_pos = c.find('e');
     std::string mantissa_digits(c.substr(0, 1));
     if (decimals > 1) mantissa_digits += c.substr(2, e_pos - 2);
-    const int exponent = std::atoi(c.data() + e_pos + 1) + 1;  // mantissa 0.d...d
+    // The exponent after 'e': a sign, then digits (the buffer ends there).
+    const std::string_view exponent_text_c = c.substr(e_pos + 1);
+    int c_exponent = 0;
+    std::from_chars(exponent_text_c.data() + 1, exponent_text_c.data() + exponent_text_c.size(),
+                    c_exponent);
+    if (exponent_text_c.front() == '-') c_exponent = -c_exponent;
+    const int exponent = c_exponent + 1;  // mantissa 0.d...d
 
     std::string exponent_text;
     const int abs_exponent = std::abs(exponent);
