@@ -307,6 +307,31 @@ TEST(AdaptiveEvents, ObserverSeesBothSidesOfTheRiserEvent) {
     EXPECT_TRUE(found);
 }
 
+// The same at many tolerances: the step to just before the event lands a
+// rounding on either side of it depending on the tolerance, and the
+// observer must see the two sides within the event tolerance every time.
+TEST(AdaptiveEvents, ObserverSeesBothSidesOfTheRiserEventAtEveryTolerance) {
+    const Model m = manual_model(stiff_case());
+    int checked = 0;
+    for (double tol : {1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 3e-10, 1e-10}) {
+        std::vector<std::pair<double, bool>> seen;
+        StepObserver observer;
+        observer.on_step = [&](double t, const State&, const Evaluation& e) {
+            seen.emplace_back(t, e.tether.riser.LT < e.tether.unstretched_length);
+        };
+        const RunResult r = run_case(m, 1, IntegratorSettings::dopri5(tol, tol), &observer);
+        for (std::size_t i = 1; i < seen.size(); ++i) {
+            if (seen[i - 1].second == seen[i].second) continue;
+            ++checked;
+            EXPECT_LE(seen[i].first - seen[i - 1].first, 1e-9)
+                << "tol " << tol << ": sides seen at " << seen[i - 1].first << " and "
+                << seen[i].first;
+        }
+        EXPECT_NE(first_event(r, EventKind::riser_slack), nullptr) << tol;
+    }
+    EXPECT_GE(checked, 11);
+}
+
 TEST(AdaptiveEvents, PrintedRowsFallAtExactTimesAndTheRunEndsAtTtt) {
     Case c = sample_deck_case();
     c.run.print_every1 = c.run.print_every2 = 2;  // every 0.05 s, as in the deck

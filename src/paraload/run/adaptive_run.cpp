@@ -101,6 +101,7 @@ class AdaptiveRun {
     void print_due();
     bool record_tether_events(const Evaluation& from, const Evaluation& to, double t);
     void hop(double after);
+    bool end_at_near_side(const Detection& d);
     static constexpr int kMaxAttempts = 8;
     void refine_peak();
     void update_peak(double t, double tension) {
@@ -382,6 +383,28 @@ void AdaptiveRun<Stepper>::hop(double after) {
     if (record_tether_events(before, e_, t_)) stepper_.restart();
 }
 
+// A step whose end is already across a riser or bridle event located
+// within the event tolerance of that end (a step to just before the event
+// can land there: its end and the dense output the root was located on
+// differ by the integrator's error): the step is accepted at the bracket's
+// near side, on the same dense output, and hops across from there, so that
+// the observer sees the two sides within the tolerance whatever the
+// roundings. False (nothing done) when the near side is the step's start
+// or its state is not on the near side after all.
+template <typename Stepper>
+bool AdaptiveRun<Stepper>::end_at_near_side(const Detection& d) {
+    if (!(d.before > t_)) return false;
+    const StateVector xb = stepper_.state_at(d.before);
+    Evaluation eb{};
+    eval(d.before, xb, eb, result_.stats.event_evaluations);
+    if (fault_of(eb) || riser_slack(eb) != riser_slack(e_) ||
+        eb.tether.configuration != e_.tether.configuration)
+        return false;
+    accept(d.before, xb, eb, derivative(unpack(xb), eb.acceleration));
+    hop(d.after);
+    return true;
+}
+
 template <typename Stepper>
 void AdaptiveRun<Stepper>::fail(double t, const char* code, const std::string& what) {
     std::ostringstream o;
@@ -571,6 +594,7 @@ void AdaptiveRun<Stepper>::run() {
         const bool on_target = landing && target_.active && stop == target_.time;
         const Target reached = target_;
         if (on_target || d.what != Found::none) target_ = {};
+        if (tether_event && end_at_near_side(d)) continue;
         const Evaluation e0 = e_;
         accept(t1, x1, e1, d1);
         const Found what = d.what != Found::none ? d.what : on_target ? reached.what : Found::none;
