@@ -32,3 +32,10 @@ target_compile_definitions(command_bench PRIVATE
   PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>"
   PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
 add_dependencies(command_bench paraload)
+
+# The Rosenbrock-W integrator (ros34pw2) against dopri5 and RK4: the sample
+# and the full descent, with their accuracy (docs/numerics.md).
+add_executable(rosenbrock_bench rosenbrock_bench.cpp)
+target_link_libraries(rosenbrock_bench PRIVATE paraload_core benchmark::benchmark)
+target_compile_definitions(rosenbrock_bench PRIVATE
+  PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")

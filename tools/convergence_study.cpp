@@ -1,8 +1,10 @@
 // The convergence study of docs/numerics.md: the sample deck under the
 // manual's equations through the first reefing stage (14 s) and on a full
 // descent to the ground (TTT = 400 s, HHH = 0), with fixed-step RK4 against
-// DT and with dopri5 against its tolerance: peak riser tension (value and
-// time), ground-contact time, evaluations, wall time. Also the 1973 and
+// DT and with dopri5 and ros34pw2 against their tolerance: peak riser
+// tension (value and time), ground-contact time, evaluations (ros34pw2: of
+// which the Jacobian's), wall time; and ros34pw2's Jacobian reuse (how many
+// accepted steps a differenced Jacobian is kept) against its cost. Also the 1973 and
 // manual equation sets on the sample, and the fast eigenvalue of the
 // descent that bounds every explicit method's step.
 //
@@ -48,7 +50,7 @@ struct Outcome {
     double parameter = 0;  // DT or tolerance
     bool ok = false;
     std::string failure;
-    long evaluations = 0, steps = 0, rejected = 0;
+    long evaluations = 0, steps = 0, rejected = 0, jacobian_evaluations = 0;
     double wall = 0;                       // [s], median of repeats
     double peak = 0, peak_time = 0;        // as the run reports it
     double refined = 0, refined_time = 0;  // RK4: between steps; dopri5: = reported
@@ -90,6 +92,7 @@ Outcome run_one(const Model& m, const IntegratorSettings& s, double parameter, i
     o.evaluations = r.rhs_evaluations;
     o.steps = r.steps;
     o.rejected = r.stats.rejected_steps;
+    o.jacobian_evaluations = r.stats.jacobian_evaluations;
     o.ok = r.end_reason != EndReason::numerical_failure;
     for (const Diagnostic& d : r.diagnostics)
         if (d.severity == Diagnostic::Severity::fatal)
@@ -198,7 +201,8 @@ void print_rows(const char* title, const std::vector<Outcome>& rows, const Outco
                 bool ground) {
     std::printf("\n### %s\n\n", title);
     std::printf(
-        "| method | DT or tol | evaluations | steps (rejected) | wall [ms] | peak [N] at "
+        "| method | DT or tol | evaluations (Jacobian) | steps (rejected) | wall [ms] | peak [N] "
+        "at "
         "T [s] (as reported) | error | peak refined [N] at T [s] | error |%s\n",
         ground ? " ground contact [s] (reported / refined) | error (refined) |" : "");
     std::printf("|---|---|---|---|---|---|---|---|---|%s\n", ground ? "---|---|" : "");
@@ -210,11 +214,11 @@ void print_rows(const char* title, const std::vector<Outcome>& rows, const Outco
             continue;
         }
         std::printf(
-            "| %s | %g | %ld | %ld (%ld) | %.2f | %.1f at %.4f | %.1e | %.1f at %.5f | "
+            "| %s | %g | %ld (%ld) | %ld (%ld) | %.2f | %.1f at %.4f | %.1e | %.1f at %.5f | "
             "%.1e |",
-            o.method.c_str(), o.parameter, o.evaluations, o.steps, o.rejected, 1e3 * o.wall, o.peak,
-            o.peak_time, rel(o.peak, ref.refined), o.refined, o.refined_time,
-            rel(o.refined, ref.refined));
+            o.method.c_str(), o.parameter, o.evaluations, o.jacobian_evaluations, o.steps,
+            o.rejected, 1e3 * o.wall, o.peak, o.peak_time, rel(o.peak, ref.refined), o.refined,
+            o.refined_time, rel(o.refined, ref.refined));
         if (ground)
             std::printf(" %.4f / %.6f | %.1e |", o.ground, o.ground_refined,
                         rel(o.ground_refined, ref.ground_refined));
@@ -240,6 +244,7 @@ int main(int argc, char** argv) {
     const std::vector<double> steps{0.1,   0.09,   0.075,   0.06,     0.05,      0.04, 0.03,
                                     0.025, 0.0125, 0.00625, 0.003125, 0.0015625, 0.001};
     const std::vector<double> tols{1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
+    const std::vector<double> ros_tols{1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 1e-6, 1e-7, 1e-8};
 
     for (const auto& [name, base] : {std::pair<std::string, Case>{"sample", sample},
                                      std::pair<std::string, Case>{"descent", descent}}) {
@@ -248,7 +253,7 @@ int main(int argc, char** argv) {
         c.run.step1 = c.run.step2 = 0.0005;
         const Outcome ref =
             run_one(build_model(c, ModelOptions::manual()), IntegratorSettings::rk4(), 0.0005, 1);
-        std::vector<Outcome> rk4, dp5;
+        std::vector<Outcome> rk4, dp5, ros;
         for (double dt : steps) {
             c.run.step1 = c.run.step2 = dt;
             rk4.push_back(
@@ -257,6 +262,8 @@ int main(int argc, char** argv) {
         const Model m = build_model(base, ModelOptions::manual());
         for (double tol : tols)
             dp5.push_back(run_one(m, IntegratorSettings::dopri5(tol, tol), tol, 5));
+        for (double tol : ros_tols)
+            ros.push_back(run_one(m, IntegratorSettings::ros34pw2(tol, tol), tol, 5));
         std::printf(
             "\n## %s: reference RK4 DT = 0.0005 s: peak %.3f N at %.6f s (refined), "
             "%ld evaluations",
@@ -265,8 +272,10 @@ int main(int argc, char** argv) {
         std::printf("\n");
         print_rows((name + ", fixed-step RK4").c_str(), rk4, ref, ground);
         print_rows((name + ", dopri5 (rtol = atol = tol)").c_str(), dp5, ref, ground);
+        print_rows((name + ", ros34pw2 (rtol = atol = tol)").c_str(), ros, ref, ground);
         write_table(out + "/" + name + "_rk4.dat", rk4, ref);
         write_table(out + "/" + name + "_dopri5.dat", dp5, ref);
+        write_table(out + "/" + name + "_ros34pw2.dat", ros, ref);
         // The cheapest run of each method within 0.1 % of the peak (and, on
         // the descent, 0.05 % of the ground contact).
         auto cheapest = [&](const std::vector<Outcome>& rows, bool refined) {
@@ -284,13 +293,29 @@ int main(int argc, char** argv) {
         for (bool refined : {false, true}) {
             const Outcome* a = cheapest(rk4, refined);
             const Outcome* b = cheapest(dp5, refined);
+            const Outcome* c = cheapest(ros, refined);
             std::printf(
-                "\ncheapest within 0.1 %% peak%s (%s): RK4 DT = %g with %ld evaluations; "
-                "dopri5 tol = %g with %ld evaluations\n",
+                "\ncheapest within 0.1 %% peak%s (%s): RK4 DT = %g with %ld evaluations "
+                "(%.2f ms); dopri5 tol = %g with %ld evaluations (%.2f ms); ros34pw2 tol = %g "
+                "with %ld evaluations (%.2f ms)\n",
                 ground ? " and 0.05 % ground contact" : "",
                 refined ? "RK4 refined between steps" : "as the runs report",
-                a ? a->parameter : -1., a ? a->evaluations : -1L, b ? b->parameter : -1.,
-                b ? b->evaluations : -1L);
+                a ? a->parameter : -1., a ? a->evaluations : -1L, a ? 1e3 * a->wall : 0.,
+                b ? b->parameter : -1., b ? b->evaluations : -1L, b ? 1e3 * b->wall : 0.,
+                c ? c->parameter : -1., c ? c->evaluations : -1L, c ? 1e3 * c->wall : 0.);
+        }
+        // ros34pw2's Jacobian reuse: accepted steps a Jacobian is kept.
+        for (double tol : {1e-3, 1e-4}) {
+            std::vector<Outcome> ages;
+            for (long age : {1L, 2L, 4L, 8L, 16L, 32L, 1000000L}) {
+                IntegratorSettings s = IntegratorSettings::ros34pw2(tol, tol);
+                s.jacobian_age = age;
+                ages.push_back(run_one(m, s, static_cast<double>(age), 5));
+            }
+            print_rows((name + ", ros34pw2 tol " + std::to_string(tol) +
+                        " against jacobian_age (the DT or tol column)")
+                           .c_str(),
+                       ages, ref, ground);
         }
     }
 
