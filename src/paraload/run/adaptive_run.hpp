@@ -1,4 +1,5 @@
-// The adaptive run (pure call sequence only): Dormand-Prince 5(4) with
+// The adaptive run (pure call sequence only): Dormand-Prince 5(4) or the
+// Rosenbrock-W method ROS34PW2 (IntegratorSettings::method), each with its
 // dense output; printed rows at their exact times; steps ending exactly at
 // the tables' corners, TDTC and TTT; riser slack/taut, bridle configuration,
 // reaction control and Z = HHH located on the dense output and stepped to,

@@ -17,7 +17,8 @@
 // or a warning: IntegratorSettings::rk4_stability) once the riser mode's
 // accumulated amplification exceeds its limit.
 //
-// Pure sequence with dopri5 (IntegratorSettings::dopri5(...)): steps of
+// Pure sequence with dopri5 or ros34pw2 (IntegratorSettings::dopri5(...),
+// ::ros34pw2(...), run/adaptive_run.hpp): steps of
 // any size under the tolerances; printed rows from the dense output at
 // T0 + k DTP1 DT1 (then every DTP2 DT2 after TDTC); steps end exactly at
 // the inflation and gust tables' corners, at TDTC and at TTT; riser slack
