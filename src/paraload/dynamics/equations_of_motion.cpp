@@ -56,16 +56,18 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
     if (gust.out_of_range) out.out_of_range |= kGustTime;
     out.decel_air = air_at(m, s.decelerator.z);
     out.air = air_at(m, s.forebody.z);
-    // 4-5) speeds, Mach numbers, dynamic pressures, angles
-    out.forebody = flight_condition(s.forebody, out.gust, out.air.density, out.air.speed_of_sound,
-                                    m.k, listing_angles);
-    const double decel_density =
-        o.decelerator_density_local ? out.decel_air.density : out.air.density;
-    out.decelerator = flight_condition(s.decelerator, out.gust, decel_density,
-                                       out.decel_air.speed_of_sound, m.k, listing_angles);
+    // 4-5) speeds, Mach numbers, dynamic pressures, angles (alpha from the
+    // pitches' sines and cosines, formed first)
     Attitudes& att = out.attitudes;
     att = {std::sin(s.forebody.pitch), std::cos(s.forebody.pitch), std::sin(s.decelerator.pitch),
            std::cos(s.decelerator.pitch)};
+    out.forebody = flight_condition(s.forebody, att.sin_pitch, att.cos_pitch, out.gust,
+                                    out.air.density, out.air.speed_of_sound, m.k, listing_angles);
+    const double decel_density =
+        o.decelerator_density_local ? out.decel_air.density : out.air.density;
+    out.decelerator =
+        flight_condition(s.decelerator, att.sin_decel_pitch, att.cos_decel_pitch, out.gust,
+                         decel_density, out.decel_air.speed_of_sound, m.k, listing_angles);
 
     // 7) riser, bridle and suspension geometry under tension. AERO runs
     // before it in the listing and so sees the previous call's APBAR.

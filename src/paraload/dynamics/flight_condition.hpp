@@ -19,10 +19,11 @@ struct FlightCondition {
 
 // `listing_angles`: the listing's one-shot wrap of alpha (+2 pi then -2 pi
 // once if above pi), which only works for moderate attitudes; otherwise
-// alpha is wrapped to [-pi, pi].
-FlightCondition flight_condition(const BodyState& b, double gust, double density,
-                                 double speed_of_sound, const AngleConstants& k,
-                                 bool listing_angles);
+// alpha is wrapped to [-pi, pi], formed from the relative wind in body
+// axes with the pitch's sine and cosine (which the caller has already).
+FlightCondition flight_condition(const BodyState& b, double sin_pitch, double cos_pitch,
+                                 double gust, double density, double speed_of_sound,
+                                 const AngleConstants& k, bool listing_angles);
 
 // GAM = atan2(ZD, XD) [rad]: printed only, so formed where a row is built
 // (build_print_record), not at every evaluation.

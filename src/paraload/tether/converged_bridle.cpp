@@ -81,8 +81,14 @@ struct SolveContext {
     const Attitudes& att;
     BridleFrame frame;
     DeceleratorEnd end;  // fixed with rigid suspension lines
+    Vector2 end_in_forebody_axes;
     bool constant_ks;
 };
+
+// An earth-axes vector (a riser's decelerator end) in the forebody's axes.
+Vector2 in_forebody_axes(const DeceleratorEnd& e, const Attitudes& att) {
+    return {e.x * att.cos_pitch + e.z * att.sin_pitch, -e.x * att.sin_pitch + e.z * att.cos_pitch};
+}
 
 // One evaluation of the fixed-point map: geometry from the stretch `u`,
 // configuration from the pull's direction, tension, and the stretch that
@@ -99,10 +105,22 @@ struct MapResult {
     double ks;         // KS
     double stiffness;  // K
     double tension;
-    RiserKinematics riser;  // A, B, LT from the end in use (rates and angles at the end)
+    DeceleratorEnd end;     // the decelerator's end less the forebody's c.g., earth axes
+    double length;          // LT from the forebody's end in use, in forebody axes
     bool legs_stretch;      // both legs taut and elastic, riser taut
     double share1, share2;  // each leg's tension per unit riser tension
 };
+
+// The riser in earth axes from the pass's forebody end (the confluence
+// point or the attach point in use), as riser_kinematics() forms it.
+RiserKinematics earth_riser(const SolveContext& c, const MapResult& g) {
+    RiserKinematics r{};
+    Vector2 at = g.legs.confluence;
+    if (g.configuration == BridleConfiguration::at_attach_point1) at = c.frame.attach1;
+    if (g.configuration == BridleConfiguration::at_attach_point2) at = c.frame.attach2;
+    riser_from(r, g.end, c.att, at.x(), at.y());
+    return r;
+}
 
 // Writes every member of `out` (a pass's result, reused from pass to pass).
 // With elastic suspension lines it also moves the decelerator's confluence
@@ -128,16 +146,19 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     // inside the cone of the legs both are taut; otherwise the side of the
     // cone's axis it falls on says which leg is slack (the boundaries are
     // the legs' lines, shared with the slack configurations).
-    // The riser in earth axes as riser_kinematics() forms it (the same
-    // roundings, which the located slack events see), turned into forebody
-    // axes for the pull.
-    const DeceleratorEnd end = p.elastic_suspension ? decelerator_end(c.s, c.att, m.ends) : c.end;
-    riser_from(out.riser, end, c.att, out.legs.confluence.x(), out.legs.confluence.y());
-    const RiserKinematics& r = out.riser;
-    const Vector2 pull((r.A * c.att.cos_pitch + r.B * c.att.sin_pitch) / r.LT,
-                       (-r.A * c.att.sin_pitch + r.B * c.att.cos_pitch) / r.LT);
+    // The riser in forebody axes: the decelerator's end turned into them
+    // once per solve (with rigid lines), so a pass forms the riser by a
+    // difference and a length. The earth-axes riser the rest of the right-
+    // hand side and the located slack events read is formed once, from the
+    // last pass, as riser_kinematics() forms it (earth_riser()); its LT
+    // differs from the pass's by a rounding at most.
+    out.end = p.elastic_suspension ? decelerator_end(c.s, c.att, m.ends) : c.end;
+    const Vector2 riser_end =
+        p.elastic_suspension ? in_forebody_axes(out.end, c.att) : c.end_in_forebody_axes;
+    const Vector2 riser = riser_end - out.legs.confluence;
+    out.length = riser.norm();
+    const Vector2 pull = riser / out.length;
     const PullAngles& pa = out.pull = pull_angles(out.legs, pull);
-    const Vector2 riser_end = out.legs.confluence + r.LT * pull;  // forebody axes
     const BridleChoice bc = choose_configuration(b, r1, r2, out.legs, pa, riser_end);
     out.configuration = bc.configuration;
     out.behind_bridle = bc.behind_bridle;
@@ -153,12 +174,11 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     double unstretched = p.riser_length;
     if (out.configuration != BridleConfiguration::both_legs) {
         const bool one = out.configuration == BridleConfiguration::at_attach_point1;
-        riser_from(out.riser, end, c.att, one ? b.attach1_axial : b.attach2_axial,
-                   one ? b.attach1_lateral : b.attach2_lateral);
+        out.length = (riser_end - (one ? c.frame.attach1 : c.frame.attach2)).norm();
         unstretched = p.riser_length + (one ? b.leg1_length : b.leg2_length);
     }
     out.tension =
-        consistent_tension(p, out.configuration, out.kphi, out.riser.LT, unstretched, tension_guess,
+        consistent_tension(p, out.configuration, out.kphi, out.length, unstretched, tension_guess,
                            c.constant_ks, out.ks, out.stiffness, out_of_table);
     if (out.configuration == BridleConfiguration::both_legs && !p.rigid_legs) {
         const LegStretch d =
@@ -171,7 +191,7 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         out.share2 = pa.sin_sig1_plus_phi / pa.sin_sig12;
     }
     if (p.elastic_suspension) {
-        RiserKinematics r = out.riser;
+        RiserKinematics r = earth_riser(c, out);
         riser_angles(r, c.s, m.ends, p.k, p.listing_angles);  // mu for the lines (LAM unused)
         const LineStretch d = line_stretch(out.tension, out.ks, r.MU, m.suspension);
         out.next[2] = d.line1;
@@ -291,11 +311,13 @@ template <int N>
 TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
                      const IterationPolicy& policy) {
     TetherSolution out;
+    const DeceleratorEnd end = decelerator_end(s, att, m.ends);
     const SolveContext c{p,
                          s,
                          att,
                          bridle_frame(p.bridle),
-                         decelerator_end(s, att, m.ends),
+                         end,
+                         in_forebody_axes(end, att),
                          is_constant(p.line_stiffness)};
     const bool newton = N == 2 && policy.newton_start;
     MapResult g =
@@ -311,7 +333,7 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         out.passes += spent;
     }
     settle(p, m, g);
-    RiserKinematics r = g.riser;
+    RiserKinematics r = earth_riser(c, g);
     riser_rates(r, s, att, m.ends);
     if (g.configuration == BridleConfiguration::both_legs && !p.listing_angles) {
         // What the run reads, PHI and the sector limits SIG1, SIG2, from the
