@@ -147,3 +147,45 @@ TEST(Aero, ZeroNormalAreaDropsTheNormalForceFromXOnly) {
 
 }  // namespace
 }  // namespace paraload
+
+namespace paraload {
+namespace {
+
+TEST(Aero, SharedGridLookUpEqualsEachTableOnItsOwnGridExactly) {
+    // The one-cell path (the sample's tables share their grid) against the
+    // per-table path, at Mach and alpha inside and outside the tables and
+    // of both signs, with a moment transfer.
+    const AeroTables t = sample_forebody();
+    ASSERT_TRUE(tables_share_grid(t));
+    for (double mach : {-0.1, 0.0, 0.6, 10.0, 12.0}) {
+        for (double deg : {-200., -166., -45., -0.1, 0., 30., 80., 166., 180., 200.}) {
+            const Coefficients one = aerodynamic_coefficients(t, true, mach, deg * kDeg, 0.37);
+            const Coefficients own = aerodynamic_coefficients(t, false, mach, deg * kDeg, 0.37);
+            EXPECT_EQ(one.axial, own.axial) << mach << " " << deg;
+            EXPECT_EQ(one.normal, own.normal) << mach << " " << deg;
+            EXPECT_EQ(one.moment, own.moment) << mach << " " << deg;
+            EXPECT_EQ(one.damping_moment, own.damping_moment) << mach << " " << deg;
+            EXPECT_EQ(one.mach_out_of_range, own.mach_out_of_range) << mach << " " << deg;
+            EXPECT_EQ(one.alpha_out_of_range, own.alpha_out_of_range) << mach << " " << deg;
+        }
+    }
+}
+
+TEST(Aero, TablesOnDifferentGridsAreEachLookedUpOnTheirOwn) {
+    // CN on a coarser alpha grid (0, 90, 180 deg) than CA: not a shared
+    // grid, and CN at 45 deg is the midpoint of its own 0-90 segment, not a
+    // value read with CA's breakpoints; its flags count too.
+    AeroTables t = sample_forebody();
+    t.normal = sample_table({0, 90, 180}, {0, 17.0, 0});
+    EXPECT_FALSE(tables_share_grid(t));
+    const Coefficients c = aerodynamic_coefficients(t, 0.6, 45 * kDeg, 0.0);
+    EXPECT_DOUBLE_EQ(c.normal, 8.5);
+    EXPECT_DOUBLE_EQ(c.axial, 2.3);
+    EXPECT_FALSE(c.alpha_out_of_range);
+    t.damping_moment.mach = {0.0, 0.5};
+    EXPECT_FALSE(tables_share_grid(t));
+    EXPECT_TRUE(aerodynamic_coefficients(t, 0.6, 45 * kDeg, 0.0).mach_out_of_range);
+}
+
+}  // namespace
+}  // namespace paraload

@@ -158,3 +158,71 @@ TEST(Interpolation, SampleForebodyAxialForceAt166Degrees) {
 
 }  // namespace
 }  // namespace paraload
+
+namespace paraload {
+namespace {
+
+// bilinear() as it was written before the cell was split off, the
+// listing's formula on the corner indices: the reference the one-cell
+// look-up must reproduce bit for bit.
+double listing_bilinear(const Table2D& t, const Segment& m, const Segment& a) {
+    const std::size_t na = t.alpha.size();
+    auto c = [&](std::size_t i, std::size_t j) { return t.values[i * na + j]; };
+    const std::size_t i1 = m.upper, i0 = m.upper == 0 ? 0 : m.upper - 1;
+    const std::size_t j1 = a.upper, j0 = a.upper == 0 ? 0 : a.upper - 1;
+    double ms = m.upper == 0 ? 0.0 : m.fraction;
+    double as = a.upper == 0 ? 0.0 : a.fraction;
+    std::size_t mi0 = i0, mi1 = i1, aj0 = j0, aj1 = j1;
+    if (m.out_of_range) mi0 = mi1 = (m.fraction == 0 ? i0 : i1), ms = 0;
+    if (a.out_of_range) aj0 = aj1 = (a.fraction == 0 ? j0 : j1), as = 0;
+    const double left = (c(mi1, aj0) - c(mi0, aj0)) * ms + c(mi0, aj0);
+    const double right = (c(mi1, aj1) - c(mi0, aj1)) * ms + c(mi0, aj1);
+    return left + (right - left) * as;
+}
+
+TEST(Interpolation, OneCellServesEveryTableOnItsGridExactly) {
+    // Four tables on one 3 x 4 grid with unrelated values; one cell per
+    // point, swept inside, on the breakpoints and beyond both ends of each
+    // axis (NaN included), against the listing's formula table by table.
+    const std::vector<double> mach = {0.0, 0.8, 2.5};
+    const std::vector<double> alpha = {0.0, 0.7, 1.9, 3.1};
+    std::vector<Table2D> tables;
+    for (int k = 0; k < 4; ++k) {
+        Table2D t{mach, alpha, {}};
+        for (int i = 0; i < 12; ++i) t.values.push_back(std::sin(1.7 * i + k) * (k + 1) * 3.3);
+        tables.push_back(t);
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    int points = 0;
+    for (double m : {-0.5, 0.0, 0.1, 0.8, 1.3, 2.5, 3.0, nan}) {
+        for (double a : {-1.0, 0.0, 0.33, 0.7, 1.0, 1.9, 2.2, 3.1, 4.0, nan}) {
+            const Segment sm = locate(mach, m), sa = locate(alpha, a);
+            const GridCell cell = grid_cell(alpha.size(), sm, sa);
+            for (const Table2D& t : tables) {
+                const double want = listing_bilinear(t, sm, sa);
+                EXPECT_EQ(bilinear(t, cell), want) << m << " " << a;
+                EXPECT_EQ(bilinear(t, sm, sa), want) << m << " " << a;
+            }
+            ++points;
+        }
+    }
+    EXPECT_EQ(points, 80);
+}
+
+TEST(Interpolation, OneCellOnOnePointAxes) {
+    // A single Mach row and a single alpha column: the only row or column,
+    // never held.
+    const Table2D row{{0.6}, {0.0, 1.0, 2.0}, {0.0, 10.0, 20.0}};
+    const Table2D column{{0.0, 1.0}, {0.5}, {3.0, 7.0}};
+    for (double x : {-1.0, 0.25, 0.6, 1.5, 5.0}) {
+        const Segment m1 = locate(row.mach, x), a1 = locate(row.alpha, x);
+        EXPECT_EQ(bilinear(row, grid_cell(row.alpha.size(), m1, a1)),
+                  listing_bilinear(row, m1, a1));
+        const Segment m2 = locate(column.mach, x), a2 = locate(column.alpha, x);
+        EXPECT_EQ(bilinear(column, grid_cell(column.alpha.size(), m2, a2)),
+                  listing_bilinear(column, m2, a2));
+    }
+}
+
+}  // namespace
+}  // namespace paraload

@@ -22,4 +22,14 @@ struct Coefficients {
 Coefficients aerodynamic_coefficients(const AeroTables& t, double mach, double alpha,
                                       double moment_transfer);
 
+// Whether the four tables share one Mach and one alpha grid (the deck's
+// format makes them; the case validation requires it).
+bool tables_share_grid(const AeroTables& t);
+
+// The same with tables_share_grid(t) known (the model forms it once): a
+// shared grid is located once and its cell serves the four tables; other
+// tables are each looked up on their own grid.
+Coefficients aerodynamic_coefficients(const AeroTables& t, bool shared_grid, double mach,
+                                      double alpha, double moment_transfer);
+
 }  // namespace paraload

@@ -79,11 +79,11 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
 
     // 6) aerodynamics (AERO)
     const double apbar = o.lagged_bridle_iteration ? apbar_before : w.ends.APBAR;
-    out.forebody_coefficients =
-        aerodynamic_coefficients(c.forebody.aero, out.forebody.mach, out.forebody.alpha, 0.);
-    out.decel_coefficients =
-        aerodynamic_coefficients(c.decelerator.aero, out.decelerator.mach, out.decelerator.alpha,
-                                 apbar / c.decelerator.reference_length);
+    out.forebody_coefficients = aerodynamic_coefficients(
+        c.forebody.aero, m.forebody_tables_share_grid, out.forebody.mach, out.forebody.alpha, 0.);
+    out.decel_coefficients = aerodynamic_coefficients(
+        c.decelerator.aero, m.decelerator_tables_share_grid, out.decelerator.mach,
+        out.decelerator.alpha, apbar / c.decelerator.reference_length);
     if (out.forebody_coefficients.mach_out_of_range) out.out_of_range |= kForebodyMach;
     if (out.forebody_coefficients.alpha_out_of_range) out.out_of_range |= kForebodyAlpha;
     if (out.decel_coefficients.mach_out_of_range) out.out_of_range |= kDeceleratorMach;

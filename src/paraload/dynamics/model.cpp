@@ -1,5 +1,6 @@
 #include "paraload/dynamics/model.hpp"
 
+#include "paraload/aero/aerodynamic_coefficients.hpp"
 #include "paraload/tether/spring_law.hpp"
 
 #include <limits>
@@ -57,6 +58,8 @@ Model build_model(const Case& c, const ModelOptions& options) {
     t.listing_angles = options.legacy_constants;
     t.k = m.k;
     m.reference = initial_tether_memory(t, m.bridle, m.suspension, m.kspkb);
+    m.forebody_tables_share_grid = tables_share_grid(m.input.forebody.aero);
+    m.decelerator_tables_share_grid = tables_share_grid(m.input.decelerator.aero);
     return m;
 }
 

@@ -23,6 +23,10 @@ struct Model {
     double kspkb = 0;                    // K printed in the initial geometry
     double kspkh1 = 0, kspkh2 = 0;       // with KKS(1)
     TetherMemory reference;              // SUBR's variables before the first call
+    // Whether each body's four coefficient tables share one grid, so one
+    // cell look-up serves them (aerodynamic_coefficients()).
+    bool forebody_tables_share_grid = false;
+    bool decelerator_tables_share_grid = false;
 };
 
 Model build_model(const Case& c, const ModelOptions& options);

@@ -38,9 +38,7 @@ Lookup1D lookup(const Table1D& table, double x) {
     return {interpolate(table.y, s), s.out_of_range};
 }
 
-double bilinear(const Table2D& t, const Segment& m, const Segment& a) {
-    const std::size_t na = t.alpha.size();
-    auto c = [&](std::size_t i, std::size_t j) { return t.values[i * na + j]; };
+GridCell grid_cell(std::size_t na, const Segment& m, const Segment& a) {
     // Indices of the cell corners; a 1-point axis uses its only row/column,
     // and a held end uses the end row/column with a zero slope.
     const std::size_t i1 = m.upper, i0 = m.upper == 0 ? 0 : m.upper - 1;
@@ -50,11 +48,11 @@ double bilinear(const Table2D& t, const Segment& m, const Segment& a) {
     std::size_t mi0 = i0, mi1 = i1, aj0 = j0, aj1 = j1;
     if (m.out_of_range) mi0 = mi1 = (m.fraction == 0 ? i0 : i1), ms = 0;
     if (a.out_of_range) aj0 = aj1 = (a.fraction == 0 ? j0 : j1), as = 0;
-    // CA=(C(I,J-1)-C(I-1,J-1))*AMSL+C(I-1,J-1)+((C(I,J)-C(I-1,J))*AMSL+C(I-1,J)
-    //    -((C(I,J-1)-C(I-1,J-1))*AMSL+C(I-1,J-1)))*ALPSL
-    const double left = (c(mi1, aj0) - c(mi0, aj0)) * ms + c(mi0, aj0);
-    const double right = (c(mi1, aj1) - c(mi0, aj1)) * ms + c(mi0, aj1);
-    return left + (right - left) * as;
+    return {mi0 * na + aj0, mi1 * na + aj0, mi0 * na + aj1, mi1 * na + aj1, ms, as};
+}
+
+double bilinear(const Table2D& t, const Segment& m, const Segment& a) {
+    return bilinear(t, grid_cell(t.alpha.size(), m, a));
 }
 
 }  // namespace paraload

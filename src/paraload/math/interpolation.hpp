@@ -35,4 +35,25 @@ Lookup1D lookup(const Table1D& table, double x);
 // segments, in the listing's operation order; a held axis has zero slope.
 double bilinear(const Table2D& table, const Segment& mach, const Segment& alpha);
 
+// bilinear() in two, for several tables on one grid (a body's four
+// coefficient tables): the cell's corners and weights once, then each
+// table's values in the same operations, so exactly bilinear()'s result.
+struct GridCell {
+    // Offsets into Table2D::values (Mach rows, alpha fastest) of the corners
+    // at (lower Mach, lower alpha), (upper Mach, lower alpha), (lower Mach,
+    // upper alpha), (upper Mach, upper alpha); a held axis repeats an index.
+    std::size_t m0a0, m1a0, m0a1, m1a1;
+    double mach_weight, alpha_weight;  // 0 on a held or 1-point axis
+};
+GridCell grid_cell(std::size_t alpha_count, const Segment& mach, const Segment& alpha);
+// Inline: a dozen instructions, called four times per body and evaluation.
+inline double bilinear(const Table2D& t, const GridCell& g) {
+    const double* c = t.values.data();
+    // CA=(C(I,J-1)-C(I-1,J-1))*AMSL+C(I-1,J-1)+((C(I,J)-C(I-1,J))*AMSL+C(I-1,J)
+    //    -((C(I,J-1)-C(I-1,J-1))*AMSL+C(I-1,J-1)))*ALPSL
+    const double left = (c[g.m1a0] - c[g.m0a0]) * g.mach_weight + c[g.m0a0];
+    const double right = (c[g.m1a1] - c[g.m0a1]) * g.mach_weight + c[g.m0a1];
+    return left + (right - left) * g.alpha_weight;
+}
+
 }  // namespace paraload
