@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "adaptive_run_cases.hpp"
 #include "paraload/dynamics/model.hpp"
 #include "paraload/integrate/ros34pw2_stepper.hpp"
 #include "paraload/integrate/state_vector.hpp"
@@ -23,61 +24,6 @@
 
 namespace paraload::test {
 namespace {
-
-Case sample_deck_case() {
-    const Deck deck =
-        read_deck_file(std::string(PARALOAD_TEST_DATA) + "/validation/data/sample.deck");
-    Case c = deck.runs.at(0);
-    c.run.print_every1 = c.run.print_every2 = 1 << 30;  // no printed rows between the ends
-    return c;
-}
-
-// As in adaptive_integrator_test.cpp: a light decelerator on a stiff riser
-// and bridle (omega = 201 rad/s, RK4 at the deck's DT = 0.025 s unstable);
-// the riser snaps slack at 0.0124 s and taut again at 0.0193 s.
-Case stiff_case() {
-    Case c = sample_deck_case();
-    c.decelerator.mass = 20.;
-    c.riser.spring_constant.y = {4e6, 4e6};
-    c.bridle.leg1_stiffness = c.bridle.leg2_stiffness = 4e7;
-    c.run.end_time = 2.;
-    return c;
-}
-
-Model manual_model(const Case& c) {
-    return build_model(c, ModelOptions::manual());
-}
-
-const Event* first_event(const RunResult& r, EventKind kind) {
-    for (const Event& e : r.events)
-        if (e.kind == kind) return &e;
-    return nullptr;
-}
-
-// The state the observer saw at time `at` (within 1e-9 s).
-struct StateAt {
-    double time = -1;
-    State state{};
-    Evaluation evaluation{};
-};
-StateAt run_and_take(const Model& m, const IntegratorSettings& s, double at, RunResult& result) {
-    StateAt out;
-    StepObserver observer;
-    observer.on_step = [&](double t, const State& st, const Evaluation& e) {
-        if (std::fabs(t - at) < 1e-9) out = {t, st, e};
-    };
-    result = run_case(m, 1, s, &observer);
-    return out;
-}
-
-// Largest component of a - b, each relative to |b| + 1 (m, m/s, rad, rad/s).
-double state_difference(const State& a, const State& b) {
-    const StateVector x = pack(a), y = pack(b);
-    double d = 0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-        d = std::max(d, std::fabs(x[i] - y[i]) / (std::fabs(y[i]) + 1.));
-    return d;
-}
 
 // ---- order ----------------------------------------------------------------
 
@@ -91,7 +37,7 @@ State fixed_steps(double h, long jacobian_age, RunResult& r) {
     IntegratorSettings s = IntegratorSettings::ros34pw2(1e3, 1e3, h);
     s.initial_step = h;
     s.jacobian_age = jacobian_age;
-    const StateAt at = run_and_take(manual_model(c), s, kWindow, r);
+    const StateAt at = run_and_take(manual_model(c), s, kWindow, &r);
     EXPECT_NEAR(at.time, kWindow, 1e-12);
     EXPECT_EQ(r.stats.rejected_steps, 0);
     return at.state;
@@ -254,12 +200,12 @@ TEST(RosenbrockStiff, RunsTheStiffRiserAndAgreesWithRk4AtATinyStep) {
     Case c = stiff_case();
     c.run.step1 = c.run.step2 = 1e-4;
     RunResult fine;
-    const StateAt reference = run_and_take(manual_model(c), IntegratorSettings::rk4(), 2., fine);
+    const StateAt reference = run_and_take(manual_model(c), IntegratorSettings::rk4(), 2., &fine);
     ASSERT_NEAR(reference.time, 2., 1e-9);
     for (double tol : {1e-6, 1e-7, 1e-8}) {
         RunResult r;
-        const StateAt at =
-            run_and_take(manual_model(stiff_case()), IntegratorSettings::ros34pw2(tol, tol), 2., r);
+        const StateAt at = run_and_take(manual_model(stiff_case()),
+                                        IntegratorSettings::ros34pw2(tol, tol), 2., &r);
         ASSERT_EQ(r.end_reason, EndReason::end_time);
         ASSERT_DOUBLE_EQ(at.time, 2.);
         for (const Diagnostic& d : r.diagnostics) ADD_FAILURE() << d.code << ": " << d.message;
