@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "paraload/io/case/toml_library.hpp"
 
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/io/case/case_keys.hpp"

@@ -18,7 +18,7 @@
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
+#include "paraload/io/case/toml_library.hpp"
 
 #include "paraload/io/case/case_keys.hpp"
 #include "paraload/io/case_validation.hpp"
