@@ -79,16 +79,12 @@ ModelOptions options_for(const CaseRun& run, const RunArgs& a) {
 // error; one the case makes alone was refused by the reader.
 IntegratorSettings integrator_for(const ModelOptions& o, const CaseIntegration& c,
                                   const RunArgs& a) {
-    const auto start_from = [](IntegrationMethod m) {
-        if (m == IntegrationMethod::ros34pw2) return IntegratorSettings::ros34pw2(1e-6, 1e-6);
-        return m == IntegrationMethod::rk4 ? IntegratorSettings::rk4()
-                                           : IntegratorSettings::dopri5(1e-6, 1e-6);
-    };
+    // The defaults differ by method only (rtol = atol = 1e-6, max_step = 1 s).
     IntegratorSettings s = default_integrator(o);
     if (!a.integrator.empty()) {
-        s = start_from(*parse_method(a.integrator));
+        s.method = *parse_method(a.integrator);
     } else if (c.method) {
-        s = start_from(*c.method);
+        s.method = *c.method;
     }
     if (c.rtol) s.rtol = *c.rtol;
     if (c.atol) s.atol = *c.atol;

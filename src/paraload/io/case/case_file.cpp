@@ -548,9 +548,10 @@ class RunReader {
                                   "events)",
                                   {"rk4", "dopri5", "ros34pw2"})) {
             in.method = parse_method(*m);
+            IntegratorSettings settings;
+            settings.method = *in.method;
             const Lookup l = find("integration.method");
-            in.method_line = l.line;
-            if (in.method != IntegrationMethod::rk4 && run.options.lagged_bridle_iteration)
+            if (integrator_problem(settings, run.options))  // the 1973 call sequence
                 add(l.line, l.display,
                     "expected \"rk4\" under the 1973 call sequence (model.equations = \"1973\" "
                     "or model.lagged_bridle = true: its right-hand side keeps SUBR's memory "

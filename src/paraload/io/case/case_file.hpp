@@ -43,7 +43,6 @@ struct CaseIntegration {
     std::optional<double> rtol, atol;
     std::optional<double> max_step;  // [s]
     std::optional<IntegratorSettings::Rk4Stability> rk4_stability;
-    int method_line = 0;  // the line of integration.method, for messages (0: unset)
 };
 
 struct CaseRun {

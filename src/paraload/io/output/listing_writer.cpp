@@ -7,7 +7,6 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "paraload/io/output/fortran_format.hpp"
@@ -285,13 +284,8 @@ void write_block_heading(Printer& p) {
 }
 
 // FORMAT 51's rows, read once: a listing writes thousands of blocks.
-const std::array<FortranEditList, kBlockRows.size()>& block_row_lists() {
-    static const std::array<FortranEditList, kBlockRows.size()> lists = [] {
-        return [&]<std::size_t... I>(std::index_sequence<I...>) {
-            return std::array<FortranEditList, sizeof...(I)>{FortranEditList(kBlockRows[I])...};
-        }
-        (std::make_index_sequence<kBlockRows.size()>{});
-    }();
+const std::vector<FortranEditList>& block_row_lists() {
+    static const std::vector<FortranEditList> lists(kBlockRows.begin(), kBlockRows.end());
     return lists;
 }
 
