@@ -64,6 +64,20 @@ TEST(BridleVectorForm, MatchesTheListingsGeometry) {
                                         b.leg1_stiffness, b.leg2_stiffness);
             EXPECT_NEAR(t.leg1, u.leg1, 1e-12);
             EXPECT_NEAR(t.leg2, u.leg2, 1e-12);
+            // Eqs. 119-120 and 135 as the compliance the converged solve
+            // forms: 1 / K_phi of the stretched bridle, and of given KBT, KBL.
+            const double kh1 = b.leg1_stiffness, kh2 = b.leg2_stiffness;
+            const BridleStiffness st = bridle_stiffness(g.SIG1, g.SIG2, kh1, kh2);
+            const BridleCompliance c = bridle_compliance(a, 1. / a.sin_sig12, 1. / kh1, 1. / kh2);
+            EXPECT_NEAR(c.transverse * st.transverse, 1., 1e-12);
+            EXPECT_NEAR(c.longitudinal * st.longitudinal, 1., 1e-12);
+            EXPECT_NEAR(pull_off_compliance(c, a.sin_phi, a.cos_phi) * pull_off_stiffness(st, phi),
+                        1., 1e-12);
+            const BridleStiffness fixed{2.5e6, 7.1e6};
+            EXPECT_NEAR(pull_off_compliance({1. / fixed.transverse, 1. / fixed.longitudinal},
+                                            a.sin_phi, a.cos_phi) *
+                            pull_off_stiffness(fixed, phi),
+                        1., 1e-12);
         }
     }
 }
@@ -100,11 +114,11 @@ TEST(BridleVectorForm, ConvergedSolveIsTheListingIterationsFixedPoint) {
     EXPECT_LE(fast.passes, 8);
     EXPECT_GT(listed.passes, 20);
     EXPECT_NEAR(fast.tension, listed.tension, 1e-8 * listed.tension);
-    EXPECT_NEAR(fast.riser.PHI, listed.riser.PHI, 1e-10);
+    EXPECT_NEAR(pull_off_angle(fast), pull_off_angle(listed), 1e-10);
     EXPECT_NEAR(fast.ends.ABAR, listed.ends.ABAR, 1e-10);
     EXPECT_NEAR(fast.ends.BBAR, listed.ends.BBAR, 1e-10);
-    EXPECT_NEAR(fast.sector1, listed.sector1, 1e-10);
-    EXPECT_NEAR(fast.sector2, listed.sector2, 1e-10);
+    EXPECT_NEAR(sector_limit1(fast), sector_limit1(listed), 1e-10);
+    EXPECT_NEAR(sector_limit2(fast), sector_limit2(listed), 1e-10);
     EXPECT_NEAR(fast.stiffness, listed.stiffness, 1e-8 * listed.stiffness);
 }
 

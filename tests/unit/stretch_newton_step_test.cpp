@@ -76,7 +76,7 @@ TEST(ConvergedBridleNewtonStart, SameFixedPointAsThePlainIterationInFewerPasses)
         EXPECT_NEAR(n.ends.BBAR, p.ends.BBAR, 2e-9);
         EXPECT_NEAR(n.riser.LT, p.riser.LT, 2e-9);
         EXPECT_NEAR(n.tension, p.tension, 2e-9 * n.stiffness);
-        EXPECT_NEAR(n.riser.PHI, p.riser.PHI, 1e-9);
+        EXPECT_NEAR(pull_off_angle(n), pull_off_angle(p), 1e-9);
         EXPECT_LE(n.passes, p.passes);
         passes_newton += n.passes;
         passes_plain += p.passes;

@@ -216,12 +216,12 @@ TEST(TetherSolver, LegOneSlackBeyondSigma2AndBack) {
     const TetherSolution ref =
         solve_tether(h.p, inside, kLevel, fresh, IterationPolicy::converged(), nullptr);
     EXPECT_NEAR(back.tension, ref.tension, 1e-5);
-    EXPECT_NEAR(back.sector2, ref.sector2, 1e-10);  // SIG2 of the stretched bridle
-    EXPECT_NEAR(back.riser.PHI, ref.riser.PHI, 1e-10);
+    EXPECT_NEAR(sector_limit2(back), sector_limit2(ref), 1e-10);  // SIG2 of the stretched bridle
+    EXPECT_NEAR(pull_off_angle(back), pull_off_angle(ref), 1e-10);
     EXPECT_NEAR(back.ends.ABAR, ref.ends.ABAR, 1e-10);
     // Stretched by ~280 kN the bridle moves the confluence point by
     // centimetres, not metres: the pull stays near phi = 0.
-    EXPECT_NEAR(back.riser.PHI, 0.0, 0.01);
+    EXPECT_NEAR(pull_off_angle(back), 0.0, 0.01);
     EXPECT_NEAR(back.ends.ABAR, h.g.A0BAR, 0.2);
     EXPECT_GT(back.tension, 0.0);
 }
@@ -257,9 +257,9 @@ TEST(TetherSolver, LegTwoSlackBelowMinusSigma1AndBack) {
     const TetherSolution ref =
         solve_tether(h.p, inside, kLevel, fresh, IterationPolicy::converged(), nullptr);
     EXPECT_NEAR(back.tension, ref.tension, 1e-5);
-    EXPECT_NEAR(back.sector1, ref.sector1, 1e-10);
-    EXPECT_NEAR(back.riser.PHI, ref.riser.PHI, 1e-10);
-    EXPECT_NEAR(back.riser.PHI, 0.0, 0.01);
+    EXPECT_NEAR(sector_limit1(back), sector_limit1(ref), 1e-10);
+    EXPECT_NEAR(pull_off_angle(back), pull_off_angle(ref), 1e-10);
+    EXPECT_NEAR(pull_off_angle(back), 0.0, 0.01);
 }
 
 TEST(TetherSolver, InsideTheSectorBothLegsStayTaut) {

@@ -235,7 +235,8 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
         auto distance = [&](const Evaluation& e) {
             const TetherSolution& w = e.tether;
             if (side1 && side2) return 1.;
-            return side2 ? std::fabs(w.sector2 - w.riser.PHI) : std::fabs(w.riser.PHI + w.sector1);
+            return side2 ? std::fabs(sector_limit2(w) - pull_off_angle(w))
+                         : std::fabs(pull_off_angle(w) + sector_limit1(w));
         };
         auto g = [&](double t) {
             const Evaluation& e = probe_at(t);

@@ -15,7 +15,7 @@ PrintRecord build_print_record(const Model& m, double t, const State& s, const E
     const BodyState& d = s.decelerator;
     const Acceleration& a = e.acceleration;
     TetherSolution w = e.tether;
-    complete_printed_angles(m.tether, s, w);
+    complete_angles(m.tether, s, w);
     const RiserKinematics& r = w.riser;
     const Attitudes& att = e.attitudes;
     // Load factors in earth g's of the listing's GR.

@@ -104,7 +104,8 @@ void RunDiagnostics::check(double t, const Evaluation& e) {
             std::ostringstream o;
             o.precision(6);
             o << "the riser pulls from behind the bridle at T = " << t
-              << " s (PHI = " << e.tether.riser.PHI * deg << " deg, TENS = " << e.tether.tension
+              << " s (PHI = " << pull_off_angle(e.tether) * deg
+              << " deg, TENS = " << e.tether.tension
               << " N): the bridle model does not hold there (docs/deviations.md, section 5)";
             add(Diagnostic::Severity::warning, t, "riser-behind-bridle", o.str());
         }
@@ -117,7 +118,7 @@ void RunDiagnostics::check(double t, const Evaluation& e) {
             std::ostringstream o;
             o.precision(6);
             o << "bridle iteration did not converge in " << e.tether.passes
-              << " passes at T = " << t << " s (PHI = " << e.tether.riser.PHI * deg
+              << " passes at T = " << t << " s (PHI = " << pull_off_angle(e.tether) * deg
               << " deg, TENS = " << e.tether.tension << " N)";
             add(Diagnostic::Severity::warning, t, "bridle-not-converged", o.str());
         }

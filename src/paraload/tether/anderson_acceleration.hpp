@@ -48,7 +48,8 @@ class AndersonAcceleration {
                 const double r1 = cols > 1 ? df_.col(1).dot(f) : 0.;
                 const double det = a * d - b * b + 1e-13 * (a + d) * (a + d);
                 if (!(det > 0.)) return gx;
-                const Vector gamma((d * r0 - b * r1) / det, (a * r1 - b * r0) / det);
+                const double inv_det = 1. / det;  // one division, not two
+                const Vector gamma((d * r0 - b * r1) * inv_det, (a * r1 - b * r0) * inv_det);
                 return mix(x, gx, gamma, cols);
             }
             // Least squares min |f - dF gamma| by its normal equations, padded

@@ -11,6 +11,7 @@ BridleFrame bridle_frame(const Bridle& b) {
     f.attach2 = Vector2(b.attach2_axial, b.attach2_lateral);
     const Vector2 span = f.attach2 - f.attach1;
     f.span = span.norm();
+    f.inv_two_span = 1. / (2. * f.span);
     f.axis = span / f.span;
     f.left = Vector2(-f.axis.y(), f.axis.x());
     return f;
@@ -18,7 +19,9 @@ BridleFrame bridle_frame(const Bridle& b) {
 
 BridleLegs bridle_legs(const BridleFrame& f, double r1, double r2) {
     const double dl = f.span;
-    const double along = (r1 * r1 - r2 * r2 + dl * dl) / (2. * dl);
+    // Reciprocals formed once and multiplied: the solve's passes are a
+    // chain of divisions and square roots, this saves three of each pass's.
+    const double along = (r1 * r1 - r2 * r2 + dl * dl) * f.inv_two_span;
     const double h2 = r1 * r1 - along * along;
     BridleLegs g;
     if (!(h2 >= 0.)) {
@@ -27,8 +30,8 @@ BridleLegs bridle_legs(const BridleFrame& f, double r1, double r2) {
         return g;
     }
     g.confluence = f.attach1 + along * f.axis + std::sqrt(h2) * f.left;
-    g.leg1 = (g.confluence - f.attach1) / r1;
-    g.leg2 = (g.confluence - f.attach2) / r2;
+    g.leg1 = (g.confluence - f.attach1) * (1. / r1);
+    g.leg2 = (g.confluence - f.attach2) * (1. / r2);
     return g;
 }
 
@@ -37,7 +40,7 @@ BridleLegs bridle_legs(const Bridle& b, double r1, double r2) {
 }
 
 PullAngles pull_angles(const BridleLegs& g, const Vector2& w) {
-    const Vector2 c = g.confluence.normalized();
+    const Vector2 c = g.confluence * (1. / g.confluence.norm());
     PullAngles a;
     a.sin_phi = cross(c, w);
     a.cos_phi = c.dot(w);
@@ -49,6 +52,14 @@ PullAngles pull_angles(const BridleLegs& g, const Vector2& w) {
     a.sin_sig2_minus_phi = cross(w, g.leg2);
     a.sin_sig1_plus_phi = cross(g.leg1, w);
     return a;
+}
+
+BridleCompliance bridle_compliance(const PullAngles& a, double inv_sin_sig12, double inv_kh1,
+                                   double inv_kh2) {
+    const double inv_s12_squared = inv_sin_sig12 * inv_sin_sig12;
+    return {
+        (a.cos_sig2 * a.cos_sig2 * inv_kh1 + a.cos_sig1 * a.cos_sig1 * inv_kh2) * inv_s12_squared,
+        (a.sin_sig2 * a.sin_sig2 * inv_kh1 + a.sin_sig1 * a.sin_sig1 * inv_kh2) * inv_s12_squared};
 }
 
 BridleChoice choose_configuration(const Bridle& b, double r1, double r2, const BridleLegs& g,

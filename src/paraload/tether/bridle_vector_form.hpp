@@ -37,9 +37,10 @@ BridleLegs bridle_legs(const Bridle& b, double leg1_length, double leg2_length);
 // the passes of a solve.
 struct BridleFrame {
     Vector2 attach1, attach2;
-    double span;   // DL, |attach2 - attach1|
-    Vector2 axis;  // unit vector from attach point 1 to 2
-    Vector2 left;  // axis turned a quarter to the left: the confluence point's side
+    double span;          // DL, |attach2 - attach1|
+    double inv_two_span;  // 1 / (2 DL)
+    Vector2 axis;         // unit vector from attach point 1 to 2
+    Vector2 left;         // axis turned a quarter to the left: the confluence point's side
 };
 BridleFrame bridle_frame(const Bridle& b);
 BridleLegs bridle_legs(const BridleFrame& f, double leg1_length, double leg2_length);
@@ -55,6 +56,24 @@ struct PullAngles {
     double sin_sig1_plus_phi;   // sin(sigma1 + phi): leg 2's share, eq. 116
 };
 PullAngles pull_angles(const BridleLegs& g, const Vector2& pull);
+
+// The bridle's compliances 1 / KBT and 1 / KBL (eqs. 119-120) from the
+// sines and cosines of the pull: (cos^2 sigma2 / KH1 + cos^2 sigma1 / KH2)
+// / sin^2(sigma1 + sigma2), and the same with sines. With
+// pull_off_compliance() the same value as 1 / pull_off_stiffness() of
+// bridle_stiffness() to a rounding, with one division instead of eight: the
+// converged solve forms it at every pass.
+struct BridleCompliance {
+    double transverse;    // 1 / KBT [m/N]
+    double longitudinal;  // 1 / KBL [m/N]
+};
+// `inv_sin_sig12` is 1 / sin(sigma1 + sigma2), which the caller also needs.
+BridleCompliance bridle_compliance(const PullAngles& a, double inv_sin_sig12, double inv_kh1,
+                                   double inv_kh2);
+// 1 / K_phi (eq. 135): cos^2 phi / KBL + sin^2 phi / KBT.
+inline double pull_off_compliance(const BridleCompliance& c, double sin_phi, double cos_phi) {
+    return cos_phi * cos_phi * c.longitudinal + sin_phi * sin_phi * c.transverse;
+}
 
 // Which legs are taut. The confluence point is the point nearest the
 // riser's end of the lens the two legs can reach (the intersection of the

@@ -83,6 +83,9 @@ struct SolveContext {
     DeceleratorEnd end;  // fixed with rigid suspension lines
     Vector2 end_in_forebody_axes;
     bool constant_ks;
+    double inv_two_ks;  // 1 / (2 KS) with a constant KS: the riser's compliance
+    double inv_kh1, inv_kh2;
+    BridleCompliance unstretched_compliance;  // 1 / KBT, 1 / KBL of the unstretched bridle
 };
 
 // An earth-axes vector (a riser's decelerator end) in the forebody's axes.
@@ -101,15 +104,22 @@ struct MapResult {
     PullAngles pull;  // of the pull on the two-leg bridle
     BridleConfiguration configuration;
     bool behind_bridle;
-    double kphi;       // K_phi, eq. 135
-    double ks;         // KS
-    double stiffness;  // K
+    double bridle_compliance;  // 1 / K_phi (eq. 135), both legs taut; 0 for rigid legs
+    double ks;                 // KS
+    double stiffness;          // K
     double tension;
     DeceleratorEnd end;     // the decelerator's end less the forebody's c.g., earth axes
     double length;          // LT from the forebody's end in use, in forebody axes
     bool legs_stretch;      // both legs taut and elastic, riser taut
     double share1, share2;  // each leg's tension per unit riser tension
 };
+
+// K_phi of a pass (infinite for rigid legs; unused with a leg slack).
+double pull_off_stiffness_of(const TetherParams& p, const MapResult& g) {
+    if (p.rigid_legs || g.configuration != BridleConfiguration::both_legs)
+        return std::numeric_limits<double>::infinity();
+    return 1. / g.bridle_compliance;
+}
 
 // The riser in earth axes from the pass's forebody end (the confluence
 // point or the attach point in use), as riser_kinematics() forms it.
@@ -157,38 +167,46 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         p.elastic_suspension ? in_forebody_axes(out.end, c.att) : c.end_in_forebody_axes;
     const Vector2 riser = riser_end - out.legs.confluence;
     out.length = riser.norm();
-    const Vector2 pull = riser / out.length;
+    const Vector2 pull = riser * (1. / out.length);
     const PullAngles& pa = out.pull = pull_angles(out.legs, pull);
     const BridleChoice bc = choose_configuration(b, r1, r2, out.legs, pa, riser_end);
     out.configuration = bc.configuration;
     out.behind_bridle = bc.behind_bridle;
-    out.kphi = std::numeric_limits<double>::infinity();
-    if (!p.rigid_legs) {
-        const BridleStiffness st =
-            p.stiffness_follows_stretch
-                ? bridle_stiffness(pa.sin_sig1, pa.cos_sig1, pa.sin_sig2, pa.cos_sig2, pa.sin_sig12,
-                                   b.leg1_stiffness, b.leg2_stiffness)
-                : p.unstretched_stiffness;
-        out.kphi = pull_off_stiffness(st, pa.sin_phi, pa.cos_phi);
+    const bool both = out.configuration == BridleConfiguration::both_legs;
+    double inv_sin_sig12 = 0.;
+    out.bridle_compliance = 0.;
+    if (both && !p.rigid_legs) {
+        inv_sin_sig12 = 1. / pa.sin_sig12;
+        const BridleCompliance bc = p.stiffness_follows_stretch
+                                        ? bridle_compliance(pa, inv_sin_sig12, c.inv_kh1, c.inv_kh2)
+                                        : c.unstretched_compliance;
+        out.bridle_compliance = pull_off_compliance(bc, pa.sin_phi, pa.cos_phi);
     }
     double unstretched = p.riser_length;
-    if (out.configuration != BridleConfiguration::both_legs) {
+    if (!both) {
         const bool one = out.configuration == BridleConfiguration::at_attach_point1;
         out.length = (riser_end - (one ? c.frame.attach1 : c.frame.attach2)).norm();
         unstretched = p.riser_length + (one ? b.leg1_length : b.leg2_length);
     }
-    out.tension =
-        consistent_tension(p, out.configuration, out.kphi, out.length, unstretched, tension_guess,
-                           c.constant_ks, out.ks, out.stiffness, out_of_table);
-    if (out.configuration == BridleConfiguration::both_legs && !p.rigid_legs) {
-        const LegStretch d =
-            leg_stretch_from_shares(out.tension, pa.sin_sig2_minus_phi, pa.sin_sig1_plus_phi,
-                                    pa.sin_sig12, b.leg1_stiffness, b.leg2_stiffness);
-        out.next[0] = d.leg1;
-        out.next[1] = d.leg2;
+    if (both && c.constant_ks) {
+        // K = 1 / (1 / (2 KS) + 1 / K_phi), eqs. 136 and 139: the riser's
+        // two lines in series with the bridle, as system_stiffness().
+        out.ks = p.line_stiffness.y.front();
+        out.stiffness = 1. / (c.inv_two_ks + out.bridle_compliance);
+        out.tension = out.length < unstretched ? 0. : out.stiffness * (out.length - unstretched);
+        out_of_table = out_of_table || outside_table(p.line_stiffness, out.tension);
+    } else {
+        out.tension = consistent_tension(p, out.configuration, pull_off_stiffness_of(p, out),
+                                         out.length, unstretched, tension_guess, c.constant_ks,
+                                         out.ks, out.stiffness, out_of_table);
+    }
+    if (both && !p.rigid_legs) {
+        // Eqs. 115-118: each leg's tension per unit riser tension, and its stretch.
+        out.share1 = pa.sin_sig2_minus_phi * inv_sin_sig12;
+        out.share2 = pa.sin_sig1_plus_phi * inv_sin_sig12;
+        out.next[0] = out.tension * out.share1 * c.inv_kh1;
+        out.next[1] = out.tension * out.share2 * c.inv_kh2;
         out.legs_stretch = out.tension > 0.;
-        out.share1 = pa.sin_sig2_minus_phi / pa.sin_sig12;
-        out.share2 = pa.sin_sig1_plus_phi / pa.sin_sig12;
     }
     if (p.elastic_suspension) {
         RiserKinematics r = earth_riser(c, out);
@@ -204,7 +222,7 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
 void settle(const TetherParams& p, TetherMemory& m, const MapResult& g) {
     m.bridle.A0BAR = g.legs.confluence.x();
     m.bridle.B0BAR = g.legs.confluence.y();
-    apply_configuration(p, m, g.configuration, g.ks, g.kphi);
+    apply_configuration(p, m, g.configuration, g.ks, pull_off_stiffness_of(p, g));
 }
 
 // The printed angles of the converged bridle (NU, SIG1, SIG2 and, with a
@@ -312,13 +330,19 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
                      const IterationPolicy& policy) {
     TetherSolution out;
     const DeceleratorEnd end = decelerator_end(s, att, m.ends);
-    const SolveContext c{p,
-                         s,
-                         att,
-                         bridle_frame(p.bridle),
-                         end,
-                         in_forebody_axes(end, att),
-                         is_constant(p.line_stiffness)};
+    const bool constant_ks = is_constant(p.line_stiffness);
+    const SolveContext c{
+        p,
+        s,
+        att,
+        bridle_frame(p.bridle),
+        end,
+        in_forebody_axes(end, att),
+        constant_ks,
+        constant_ks ? 1. / (2. * p.line_stiffness.y.front()) : 0.,
+        1. / p.bridle.leg1_stiffness,
+        1. / p.bridle.leg2_stiffness,
+        {1. / p.unstretched_stiffness.transverse, 1. / p.unstretched_stiffness.longitudinal}};
     const bool newton = N == 2 && policy.newton_start;
     MapResult g =
         iterate<N>(c, m, policy, newton,
@@ -334,39 +358,63 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
     }
     settle(p, m, g);
     RiserKinematics r = earth_riser(c, g);
+    bool pending = false;
     riser_rates(r, s, att, m.ends);
     if (g.configuration == BridleConfiguration::both_legs && !p.listing_angles) {
-        // What the run reads, PHI and the sector limits SIG1, SIG2, from the
-        // last pass's sines and cosines (riser_angles() would form PHI as
-        // pi/2 - THE - NU - CHI: the same angle, to a rounding); CHI, MU and
-        // NU are for the printout (complete_printed_angles()).
-        m.bridle.SIG1 = m.sector1 = std::atan2(g.pull.sin_sig1, g.pull.cos_sig1);
-        m.bridle.SIG2 = m.sector2 = std::atan2(g.pull.sin_sig2, g.pull.cos_sig2);
-        r.PHI = std::atan2(g.pull.sin_phi, g.pull.cos_phi);
+        // What the run reads of the angles, PHI's rate; PHI and the sector
+        // limits SIG1, SIG2 are kept as the last pass's sines and cosines
+        // (riser_angles() would form PHI as pi/2 - THE - NU - CHI: the same
+        // angle, to a rounding) and formed, with CHI, MU and NU, only where
+        // they are read (complete_angles()): three of the five arctangents
+        // an evaluation took.
         riser_angle_rates(r, s);
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        r.CHI = r.MU = m.bridle.NU = m.ends.LAM = nan;
-        out.printed_angles_pending = true;
+        pending = true;
     } else {
         finish_bridle_angles(p, m, g.legs);
         riser_angles(r, s, m.ends, p.k, p.listing_angles);
     }
     const RiserForce force = riser_force(r.LT, m.unstretched_length, r.LTD, m.stiffness, p.damping);
     solution_from(m, r, force, out);
+    if (pending) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        out.riser.CHI = out.riser.MU = out.riser.PHI = out.ends.LAM = nan;
+        out.sector1 = out.sector2 = nan;
+        out.sin_phi = g.pull.sin_phi;
+        out.cos_phi = g.pull.cos_phi;
+        out.sin_sig1 = g.pull.sin_sig1;
+        out.cos_sig1 = g.pull.cos_sig1;
+        out.sin_sig2 = g.pull.sin_sig2;
+        out.cos_sig2 = g.pull.cos_sig2;
+        out.angles_pending = true;
+    }
     return out;
 }
 
 }  // namespace
 
-void complete_printed_angles(const TetherParams& p, const State& s, TetherSolution& w) {
-    if (!w.printed_angles_pending) return;
-    // As finish_bridle_angles() and riser_angles() form them.
+void complete_angles(const TetherParams& p, const State& s, TetherSolution& w) {
+    if (!w.angles_pending) return;
+    // As finish_bridle_angles() and riser_angles() form them, PHI and the
+    // limits from the last pass's sines and cosines.
     const Vector2 c = Vector2(w.ends.ABAR, w.ends.BBAR).normalized();
     w.ends.LAM = std::atan2(c.y(), c.x());
-    const double phi = w.riser.PHI;
     riser_angles(w.riser, s, w.ends, p.k, p.listing_angles);
-    w.riser.PHI = phi;  // the one the run saw
-    w.printed_angles_pending = false;
+    w.riser.PHI = pull_off_angle(w);
+    w.sector1 = sector_limit1(w);
+    w.sector2 = sector_limit2(w);
+    w.angles_pending = false;
+}
+
+double pull_off_angle(const TetherSolution& w) {
+    return w.angles_pending ? std::atan2(w.sin_phi, w.cos_phi) : w.riser.PHI;
+}
+
+double sector_limit1(const TetherSolution& w) {
+    return w.angles_pending ? std::atan2(w.sin_sig1, w.cos_sig1) : w.sector1;
+}
+
+double sector_limit2(const TetherSolution& w) {
+    return w.angles_pending ? std::atan2(w.sin_sig2, w.cos_sig2) : w.sector2;
 }
 
 TetherSolution solve_converged_bridle(const TetherParams& p, const State& s, const Attitudes& att,

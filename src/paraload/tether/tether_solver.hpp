@@ -95,11 +95,16 @@ struct TetherSolution {
     // the line between them, which the manual's bridle does not model.
     bool behind_bridle = false;
     bool tension_out_of_table = false;  // TENS beyond the KKS table
-    // Converged solve with both legs taut: the angles only the printout
-    // reads, CHI, MU and the confluence point's angle LAM (= NU), are not
-    // formed (NaN) until complete_printed_angles(); PHI, its rate and the
-    // sector limits, which the run's events read, are.
-    bool printed_angles_pending = false;
+    // Converged solve with both legs taut: the angles the right-hand side
+    // does not read are not formed (NaN) until complete_angles(): CHI, MU,
+    // the confluence point's angle LAM (= NU), and PHI and the sector limits
+    // SIG1, SIG2 (`sector1`, `sector2`), kept meanwhile as sines and cosines
+    // below. PHI's rate PHID is formed. pull_off_angle() and
+    // sector_limit1/2() read PHI and the limits either way.
+    bool angles_pending = false;
+    double sin_phi = 0, cos_phi = 1;    // PHI (pending)
+    double sin_sig1 = 0, cos_sig1 = 1;  // SIG1 (pending)
+    double sin_sig2 = 0, cos_sig2 = 1;  // SIG2 (pending)
 };
 
 // Solves the riser at state `s`. `memory` is read and updated (lagged) or
@@ -113,8 +118,15 @@ TetherSolution solve_tether(const TetherParams& p, const State& s, const Attitud
                             BodyState* decelerator);
 
 // Forms the angles a converged solution leaves pending (see
-// TetherSolution::printed_angles_pending) for the state `s` it was solved
-// at, exactly as the solve formed them before; nothing otherwise.
-void complete_printed_angles(const TetherParams& p, const State& s, TetherSolution& w);
+// TetherSolution::angles_pending) for the state `s` it was solved at,
+// exactly as the solve formed them before it deferred them; nothing
+// otherwise.
+void complete_angles(const TetherParams& p, const State& s, TetherSolution& w);
+
+// PHI and the sector limits PHI1, PHI2 of a solution, pending or not [rad]
+// (atan2 of the kept sines and cosines: the values complete_angles() sets).
+double pull_off_angle(const TetherSolution& w);
+double sector_limit1(const TetherSolution& w);
+double sector_limit2(const TetherSolution& w);
 
 }  // namespace paraload
