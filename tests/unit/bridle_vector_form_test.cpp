@@ -106,13 +106,25 @@ TEST(BridleVectorForm, ConvergedSolveIsTheListingIterationsFixedPoint) {
     TetherMemory a = m.reference, b = m.reference;
     const IterationPolicy slow{IterationPolicy::Kind::listing_1973, 1e-14, 0., 400};
     const TetherSolution listed = solve_tether(m.tether, s, att, a, slow, nullptr);
-    const TetherSolution fast =
-        solve_tether(m.tether, s, att, b, IterationPolicy::converged(), nullptr);
+    // The solve's tolerance, 1e-9 m on the stretch, tightened to 1e-12 m
+    // for the comparison: the default's last iterate may lie anywhere
+    // within 1e-9 m of the fixed point (checked below at that size).
+    IterationPolicy tight = IterationPolicy::converged();
+    tight.stretch_tolerance = 1e-12;
+    const TetherSolution fast = solve_tether(m.tether, s, att, b, tight, nullptr);
+    TetherMemory d = m.reference;
+    const TetherSolution by_default =
+        solve_tether(m.tether, s, att, d, IterationPolicy::converged(), nullptr);
     ASSERT_TRUE(listed.converged);
     ASSERT_TRUE(fast.converged);
+    ASSERT_TRUE(by_default.converged);
     EXPECT_GT(fast.tension, 1e5);
-    EXPECT_LE(fast.passes, 8);
+    EXPECT_LE(fast.passes, 5);
+    EXPECT_LE(by_default.passes, 4);
     EXPECT_GT(listed.passes, 20);
+    EXPECT_NEAR(by_default.ends.ABAR, listed.ends.ABAR, 2e-9);
+    EXPECT_NEAR(by_default.ends.BBAR, listed.ends.BBAR, 2e-9);
+    EXPECT_NEAR(by_default.tension, listed.tension, 2e-9 * by_default.stiffness);
     EXPECT_NEAR(fast.tension, listed.tension, 1e-8 * listed.tension);
     EXPECT_NEAR(pull_off_angle(fast), pull_off_angle(listed), 1e-10);
     EXPECT_NEAR(fast.ends.ABAR, listed.ends.ABAR, 1e-10);

@@ -1,6 +1,9 @@
-// The rank-one Newton step of the converged bridle solve, and what it does
-// to the solve: the same fixed point as the plain iteration, in fewer passes.
+// The exact Newton step of the converged bridle solve (its Jacobian against
+// the map's central differences), and what it does to the solve: the same
+// fixed point as the plain iteration, in fewer passes.
 #include "paraload/tether/stretch_newton_step.hpp"
+
+#include <Eigen/LU>
 
 #include <cmath>
 
@@ -11,24 +14,147 @@
 #include "paraload/dynamics/model.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
 #include "paraload/run/run_control.hpp"
+#include "paraload/tether/bridle_vector_form.hpp"
 
 namespace paraload {
 namespace {
 
-TEST(StretchNewtonStep, SolvesTheRankOneLinearMapInOneStep) {
-    // G(u) = K (d - q . u) h with h_i = q_i / KH_i: the step from any u
-    // lands on the fixed point u* = K d h / (1 + K q . h).
-    const double k = 5.5e5, d = 3.2, q1 = 0.8, q2 = 0.35, kh1 = 1.46e6, kh2 = 5.84e6;
-    const Eigen::Vector2d h(q1 / kh1, q2 / kh2);
-    auto g = [&](const Eigen::Vector2d& u) { return (k * (d - q1 * u.x() - q2 * u.y())) * h; };
-    const Eigen::Vector2d fixed = (k * d / (1. + k * (q1 * h.x() + q2 * h.y()))) * h;
+// The stretch map G(u) of the converged solve, both legs taut, formed
+// from the public parts as converged_bridle.cpp forms a pass: the oracle
+// the closed-form Jacobian is checked against.
+struct MapAt {
+    Eigen::Vector2d g;
+    StretchPass pass;
+    double compliance;  // 1 / K_phi
+};
+
+struct Rig {
+    Bridle b;
+    Eigen::Vector2d end;  // the riser's decelerator end, forebody axes
+    double riser_length, ks;
+    bool follows_stretch;
+    BridleStiffness fixed;  // KBT, KBL when not
+};
+
+MapAt map_at(const Rig& r, const Eigen::Vector2d& u) {
+    const Bridle& b = r.b;
+    const BridleLegs legs = bridle_legs(b, b.leg1_length + u.x(), b.leg2_length + u.y());
+    const Eigen::Vector2d riser = r.end - legs.confluence;
+    const double lt = riser.norm();
+    const Eigen::Vector2d w = riser / lt;
+    const PullAngles a = pull_angles(legs, w);
+    const double inv_s12 = 1. / a.sin_sig12;
+    const BridleCompliance c =
+        r.follows_stretch
+            ? bridle_compliance(a, inv_s12, 1. / b.leg1_stiffness, 1. / b.leg2_stiffness)
+            : BridleCompliance{1. / r.fixed.transverse, 1. / r.fixed.longitudinal};
+    const double f = pull_off_compliance(c, a.sin_phi, a.cos_phi);
+    const double k = 1. / (1. / (2. * r.ks) + f);
+    const double t = k * (lt - r.riser_length);
+    const double q1 = a.sin_sig2_minus_phi * inv_s12, q2 = a.sin_sig1_plus_phi * inv_s12;
+    MapAt m;
+    m.g = Eigen::Vector2d(t * q1 / b.leg1_stiffness, t * q2 / b.leg2_stiffness);
+    m.pass = {legs.confluence,
+              legs.leg1,
+              legs.leg2,
+              b.leg1_length + u.x(),
+              b.leg2_length + u.y(),
+              w,
+              lt,
+              t,
+              k,
+              q1,
+              q2,
+              inv_s12,
+              a.sin_phi,
+              a.cos_phi,
+              a.sin_sig1,
+              a.cos_sig1,
+              a.sin_sig2,
+              a.cos_sig2};
+    m.compliance = f;
+    return m;
+}
+
+Eigen::Matrix2d closed_form(const Rig& r, const MapAt& m) {
+    const double a1 = 1. / r.b.leg1_stiffness, a2 = 1. / r.b.leg2_stiffness;
+    const CompliancePartials f =
+        r.follows_stretch
+            ? stretched_compliance_partials(m.pass, m.compliance, a1, a2)
+            : fixed_compliance_partials(m.pass, 1. / r.fixed.transverse, 1. / r.fixed.longitudinal);
+    return stretch_map_jacobian(m.pass, f, a1, a2);
+}
+
+TEST(StretchNewtonStep, JacobianIsTheMapsDerivative) {
+    // The sample's bridle pulled at angles across its sector and at loads
+    // from light to the sample's peak (~2 MN, u of ~1.3 m), both KBT/KBL
+    // laws: the closed form against central differences of the map.
+    Rig r;
+    r.b.leg1_length = 36.576;
+    r.b.leg2_length = 6.096;
+    r.b.attach1_axial = -12.192;
+    r.b.attach2_axial = 24.384;
+    r.b.attach1_lateral = r.b.attach2_lateral = 1.98118;
+    r.b.leg1_stiffness = 1459390.;
+    r.b.leg2_stiffness = 5837561.;
+    r.riser_length = 60.;
+    r.ks = 2.8e5;
+    r.fixed = {2.1e6, 6.4e6};
+    const BridleLegs rest = bridle_legs(r.b, r.b.leg1_length, r.b.leg2_length);
+    const double nu = std::atan2(rest.confluence.y(), rest.confluence.x());
+    int checked = 0;
+    for (bool follows : {true, false}) {
+        r.follows_stretch = follows;
+        for (double phi : {-0.12, 0.0, 0.05}) {
+            for (double stretch : {0.01, 3.5}) {
+                const Eigen::Vector2d dir(std::cos(nu + phi), std::sin(nu + phi));
+                r.end = rest.confluence + (r.riser_length + stretch) * dir;
+                // From the unstretched bridle and from near the fixed point.
+                const Eigen::Vector2d near =
+                    stretch > 1. ? Eigen::Vector2d(1.28, 0.049) : Eigen::Vector2d(0.003, 1e-4);
+                for (const Eigen::Vector2d& u : {Eigen::Vector2d(0., 0.), near}) {
+                    const MapAt m = map_at(r, u);
+                    ASSERT_GT(m.pass.tension, 0.);
+                    const Eigen::Matrix2d j = closed_form(r, m);
+                    const double h = 1e-6;
+                    for (int col = 0; col < 2; ++col) {
+                        Eigen::Vector2d du = Eigen::Vector2d::Zero();
+                        du[col] = h;
+                        const Eigen::Vector2d fd =
+                            (map_at(r, u + du).g - map_at(r, u - du).g) / (2 * h);
+                        const double scale = fd.norm() + 1e-3;
+                        EXPECT_NEAR(j(0, col), fd.x(), 1e-6 * scale)
+                            << follows << " " << phi << " " << stretch << " " << col;
+                        EXPECT_NEAR(j(1, col), fd.y(), 1e-6 * scale)
+                            << follows << " " << phi << " " << stretch << " " << col;
+                        ++checked;
+                    }
+                    // Without the shares' and K_phi's change it would be off.
+                    const Eigen::Vector2d q(m.pass.share1, m.pass.share2);
+                    const Eigen::Vector2d hvec(q.x() / r.b.leg1_stiffness,
+                                               q.y() / r.b.leg2_stiffness);
+                    const Eigen::Matrix2d rank_one = -m.pass.stiffness * hvec * q.transpose();
+                    if (stretch > 1.) {
+                        EXPECT_GT((rank_one - j).norm(), 1e-3 * j.norm());
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(checked, 48);
+}
+
+TEST(StretchNewtonStep, StepSolvesALinearMapAtOnce) {
+    // G(u) = G0 + J u: one step from any u lands on the fixed point.
+    Eigen::Matrix2d j;
+    j << -0.38, 0.001, 0.002, -0.031;
+    const Eigen::Vector2d g0(1.7, 0.05);
+    const Eigen::Vector2d fixed = (Eigen::Matrix2d::Identity() - j).inverse() * g0;
     for (const Eigen::Vector2d& u : {Eigen::Vector2d(0., 0.), Eigen::Vector2d(1.3, -0.2)}) {
-        const Eigen::Vector2d next = u + stretch_newton_step(g(u) - u, k, q1, q2, kh1, kh2);
+        const Eigen::Vector2d next = u + stretch_newton_step(g0 + j * u - u, j);
         EXPECT_NEAR(next.x(), fixed.x(), 1e-14);
         EXPECT_NEAR(next.y(), fixed.y(), 1e-14);
     }
-    // The plain image from zero is off by the factor 1 + K q . h.
-    EXPECT_GT(g(Eigen::Vector2d::Zero()).x(), 1.2 * fixed.x());
 }
 
 Model sample_manual() {
@@ -57,7 +183,7 @@ std::vector<State> sample_states(const Model& m) {
 TEST(ConvergedBridleNewtonStart, SameFixedPointAsThePlainIterationInFewerPasses) {
     const Model m = sample_manual();
     IterationPolicy plain = IterationPolicy::converged();
-    plain.newton_start = false;
+    plain.newton = false;
     const std::vector<State> states = sample_states(m);
     ASSERT_GT(states.size(), 10u);
     int passes_newton = 0, passes_plain = 0;
@@ -81,7 +207,7 @@ TEST(ConvergedBridleNewtonStart, SameFixedPointAsThePlainIterationInFewerPasses)
         passes_newton += n.passes;
         passes_plain += p.passes;
     }
-    // 3 to 5 passes against 4 to 6.
+    // 3 or 4 passes against 4 to 6.
     EXPECT_LE(passes_newton, passes_plain - static_cast<int>(states.size()) * 3 / 4);
 }
 
@@ -101,7 +227,7 @@ TEST(ConvergedBridleNewtonStart, PassesAtTheBenchmarksStates) {
                                            IterationPolicy::converged(), nullptr)
                                   .passes);
     }
-    EXPECT_LE(most, 5);
+    EXPECT_LE(most, 4);
 }
 
 }  // namespace

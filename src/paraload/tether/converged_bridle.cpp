@@ -14,8 +14,8 @@
 namespace paraload {
 namespace {
 
-// The Newton-started iteration's passes before the plain one takes over
-// (it needs 3 to 6 on the sample and its descent).
+// The Newton iteration's passes before the plain one takes over (it needs
+// 3 or 4 on the sample and its descent).
 constexpr int kNewtonPasses = 12;
 
 // The unknowns of the converged solve: the stretch of leg 1, leg 2, and of
@@ -108,10 +108,11 @@ struct MapResult {
     double ks;                 // KS
     double stiffness;          // K
     double tension;
-    DeceleratorEnd end;     // the decelerator's end less the forebody's c.g., earth axes
-    double length;          // LT from the forebody's end in use, in forebody axes
-    bool legs_stretch;      // both legs taut and elastic, riser taut
-    double share1, share2;  // each leg's tension per unit riser tension
+    DeceleratorEnd end;      // the decelerator's end less the forebody's c.g., earth axes
+    double length;           // LT from the forebody's end in use, in forebody axes
+    bool legs_stretch;       // both legs taut and elastic, riser taut
+    double share1, share2;   // each leg's tension per unit riser tension
+    Vector2 pull_direction;  // unit, along the riser from the confluence point
 };
 
 // K_phi of a pass (infinite for rigid legs; unused with a leg slack).
@@ -167,7 +168,7 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         p.elastic_suspension ? in_forebody_axes(out.end, c.att) : c.end_in_forebody_axes;
     const Vector2 riser = riser_end - out.legs.confluence;
     out.length = riser.norm();
-    const Vector2 pull = riser * (1. / out.length);
+    const Vector2 pull = out.pull_direction = riser * (1. / out.length);
     const PullAngles& pa = out.pull = pull_angles(out.legs, pull);
     const BridleChoice bc = choose_configuration(b, r1, r2, out.legs, pa, riser_end);
     out.configuration = bc.configuration;
@@ -217,6 +218,36 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     }
 }
 
+// dG/du at a pass with both legs taut and stretching (stretch_newton_step.hpp).
+Eigen::Matrix2d exact_jacobian(const SolveContext& c, const Stretch& u, const MapResult& g) {
+    const TetherParams& p = c.p;
+    const PullAngles& a = g.pull;
+    const StretchPass pass{g.legs.confluence,
+                           g.legs.leg1,
+                           g.legs.leg2,
+                           p.bridle.leg1_length + u[0],
+                           p.bridle.leg2_length + u[1],
+                           g.pull_direction,
+                           g.length,
+                           g.tension,
+                           g.stiffness,
+                           g.share1,
+                           g.share2,
+                           1. / a.sin_sig12,
+                           a.sin_phi,
+                           a.cos_phi,
+                           a.sin_sig1,
+                           a.cos_sig1,
+                           a.sin_sig2,
+                           a.cos_sig2};
+    const CompliancePartials f =
+        p.stiffness_follows_stretch
+            ? stretched_compliance_partials(pass, g.bridle_compliance, c.inv_kh1, c.inv_kh2)
+            : fixed_compliance_partials(pass, c.unstretched_compliance.transverse,
+                                        c.unstretched_compliance.longitudinal);
+    return stretch_map_jacobian(pass, f, c.inv_kh1, c.inv_kh2);
+}
+
 // SUBR's variables from the last pass: the confluence point, the
 // configuration (ends, K, LT0, LAM, sector limits).
 void settle(const TetherParams& p, TetherMemory& m, const MapResult& g) {
@@ -250,16 +281,15 @@ void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLe
 }
 
 // The fixed point's iteration, from the unstretched bridle (u = 0). With
-// `newton` (both legs, rigid lines) each residual is first turned into the
-// rank-one Newton step of stretch_newton_step.hpp, the first one (the
-// linearised solution) taken as it is and the later ones accelerated by
-// Anderson: about 3 passes at a light load and 5 near the sample's peak,
-// where the plain map with Anderson needs 4 and 6. Returns the last pass's
-// map; `out` gets the passes and the flags.
+// `newton` (rigid lines) each pass with both legs taut and stretching takes
+// the exact Newton step of stretch_newton_step.hpp: 3 passes at a light
+// load and 4 near the sample's peak, where the plain map with Anderson
+// needs 4 and 6. Other passes (a leg slack, elastic lines, `newton` off)
+// take the plain map accelerated by Anderson. Returns the last pass's map;
+// `out` gets the passes and the flags.
 template <int N>
 MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy& policy,
                   bool newton, int max_passes, TetherSolution& out) {
-    const TetherParams& p = c.p;
     // With elastic suspension lines the plain map is barely contractive or
     // not at all (the lines' and legs' compliances are counted both in K and
     // in the geometry): mix by half.
@@ -303,21 +333,15 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
         // acceleration afresh from a plain step.
         if (pass > 1 && g.configuration != previous) anderson.reset();
         previous = g.configuration;
-        Stretch image = g.next;
         if (newton && g.legs_stretch) {
-            const Vector2 step = stretch_newton_step(
-                Vector2(g.next[0] - u[0], g.next[1] - u[1]), g.stiffness, g.share1, g.share2,
-                p.bridle.leg1_stiffness, p.bridle.leg2_stiffness);
-            image[0] = u[0] + step.x();
-            image[1] = u[1] + step.y();
+            const Vector2 step = stretch_newton_step(Vector2(g.next[0] - u[0], g.next[1] - u[1]),
+                                                     exact_jacobian(c, u, g));
+            u[0] += step.x();
+            u[1] += step.y();
+            anderson.reset();  // its secants are of the plain map's images only
+        } else {
+            u.template head<N>() = anderson.next(u.template head<N>(), g.next.template head<N>());
         }
-        // The linearised start is far (centimetres) from where the later
-        // iterates lie: kept out of the acceleration's history, whose
-        // secants it would spoil.
-        if (newton && pass == 1)
-            u = image;
-        else
-            u.template head<N>() = anderson.next(u.template head<N>(), image.template head<N>());
         accelerated = u.template head<N>() != g.next.template head<N>();
     }
     out.behind_bridle = g.behind_bridle;
@@ -343,7 +367,7 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         1. / p.bridle.leg1_stiffness,
         1. / p.bridle.leg2_stiffness,
         {1. / p.unstretched_stiffness.transverse, 1. / p.unstretched_stiffness.longitudinal}};
-    const bool newton = N == 2 && policy.newton_start;
+    const bool newton = N == 2 && policy.newton;
     MapResult g =
         iterate<N>(c, m, policy, newton,
                    newton ? std::min(kNewtonPasses, policy.max_passes) : policy.max_passes, out);

@@ -1,27 +1,109 @@
 // The Newton step of the converged bridle solve with both legs taut.
 //
-// The stretch map is G(u) = T(u) h with h_i = q_i / KH_i (q_i: leg i's
-// tension per unit riser tension) and T = K (LT - LT0). Stretching leg i by
-// du_i moves the confluence point so that the riser shortens by q . du
-// (the pull is q1 e1 + q2 e2 along the legs' unit vectors e_i), so
-// dG/du = -K h q^T: rank one, leaving out the slower change of the shares
-// and of K with the geometry. Hand-written because it is two lines:
-// (I - dG/du)^-1 by Sherman-Morrison turns the residual r = G(u) - u into
-// the step r - K h (q . r) / (1 + K q . h). From the unstretched bridle it
-// is the linearised solution T_lin = K (LT - LT0) / (1 + K sum q_i^2/KH_i).
+// The solve seeks the fixed point u = G(u) of the legs' stretch: G(u) =
+// T(u) h(u) with h_i = q_i / KH_i (q_i: leg i's tension per unit riser
+// tension, eqs. 115-116) and T = K (LT - LT0) (eqs. 135-139). Its Jacobian
+// is formed here in closed form, with every dependence the map has on the
+// geometry: the riser's length, the legs' shares and K_phi (eq. 135), so
+// the steps converge quadratically (the residual at the sample's peak:
+// 1.8 m, 4e-3, 8e-8, 2e-15 m). From the unstretched bridle that is 3
+// passes at a light load and 4 near the peak, where the rank-one Jacobian
+// -K h q^T (the riser's length alone) with Anderson acceleration took 3 and
+// 5 and the plain map 4 and 6. Hand-written: a 2 x 2 closed form is the
+// point of the solve.
 #pragma once
 
 #include <Eigen/Core>
 
 namespace paraload {
 
-inline Eigen::Vector2d stretch_newton_step(const Eigen::Vector2d& residual, double stiffness,
-                                           double share1, double share2, double leg1_stiffness,
-                                           double leg2_stiffness) {
-    const Eigen::Vector2d h(share1 / leg1_stiffness, share2 / leg2_stiffness);
-    const double q_dot_r = share1 * residual.x() + share2 * residual.y();
-    const double q_dot_h = share1 * h.x() + share2 * h.y();
-    return residual - (stiffness * q_dot_r / (1. + stiffness * q_dot_h)) * h;
+// One pass of the converged solve at the stretch u (both legs taut, riser
+// taut), as the exact Newton step needs it.
+struct StretchPass {
+    Eigen::Vector2d confluence;       // C, forebody axes, from the c.g.
+    Eigen::Vector2d leg1, leg2;       // e_i, unit, from attach point i to C
+    double leg1_length, leg2_length;  // r_i = LH_i + u_i
+    Eigen::Vector2d pull;             // w, unit, from C along the riser
+    double riser_length;              // LT
+    double tension, stiffness;        // T = K (LT - LT0), K
+    double share1, share2;            // q: w = q1 e1 + q2 e2
+    double inv_sin_sig12;             // 1 / cross(e1, e2)
+    // sin and cos of phi (w from the ray to C), sigma1, sigma2, for K_phi
+    double sin_phi, cos_phi, sin_sig1, cos_sig1, sin_sig2, cos_sig2;
+};
+
+// How 1 / K_phi depends on the angles, for the Jacobian below.
+struct CompliancePartials {
+    double phi, sig1, sig2;  // d(1/K_phi)/d(angle) [m/N/rad]
+};
+
+// Of 1 / K_phi = [cos^2 phi (sin^2 s2 / KH1 + sin^2 s1 / KH2) + sin^2 phi
+// (cos^2 s2 / KH1 + cos^2 s1 / KH2)] / sin^2(s1 + s2), the stretched bridle's
+// (bridle_compliance(), pull_off_compliance()), at value `f`.
+inline CompliancePartials stretched_compliance_partials(const StretchPass& g, double f,
+                                                        double inv_kh1, double inv_kh2) {
+    const double r = g.inv_sin_sig12 * g.inv_sin_sig12;
+    const double cos_2phi = g.cos_phi * g.cos_phi - g.sin_phi * g.sin_phi;
+    const double cot12 = (g.cos_sig1 * g.cos_sig2 - g.sin_sig1 * g.sin_sig2) * g.inv_sin_sig12;
+    return {2. * g.sin_phi * g.cos_phi *
+                ((g.cos_sig2 * g.cos_sig2 - g.sin_sig2 * g.sin_sig2) * inv_kh1 +
+                 (g.cos_sig1 * g.cos_sig1 - g.sin_sig1 * g.sin_sig1) * inv_kh2) *
+                r,
+            2. * g.sin_sig1 * g.cos_sig1 * inv_kh2 * cos_2phi * r - 2. * f * cot12,
+            2. * g.sin_sig2 * g.cos_sig2 * inv_kh1 * cos_2phi * r - 2. * f * cot12};
+}
+
+// The same for KBT, KBL fixed (the unstretched bridle's): 1 / K_phi =
+// cos^2 phi / KBL + sin^2 phi / KBT depends on phi alone.
+inline CompliancePartials fixed_compliance_partials(const StretchPass& g, double inv_transverse,
+                                                    double inv_longitudinal) {
+    return {2. * g.sin_phi * g.cos_phi * (inv_transverse - inv_longitudinal), 0., 0.};
+}
+
+// dG/du of the stretch map G(u) = T(u) h(u), h_i = q_i / KH_i, exactly:
+// stretching the legs by du moves the confluence point by dC = E^-T du
+// (E = [e1 e2], e_i . dC = du_i), which turns the ray to C, the legs and
+// the riser by dtheta_c = n_c . dC / |C|, dtheta_i = n_i . dC / r_i,
+// dtheta_w = -n_w . dC / LT (n: a unit vector turned a quarter left), so
+// that phi, sigma1 and sigma2 change by dtheta_w - dtheta_c, dtheta_c -
+// dtheta_1 and dtheta_2 - dtheta_c; then dq = E^-1 (dw - q1 de1 - q2 de2)
+// and dT = -K (w + T grad(1/K_phi)) . dC, `f` giving 1 / K_phi's
+// dependence on the angles.
+inline Eigen::Matrix2d stretch_map_jacobian(const StretchPass& g, const CompliancePartials& f,
+                                            double inv_kh1, double inv_kh2) {
+    using Eigen::Matrix2d;
+    using Eigen::Vector2d;
+    const auto perp = [](const Vector2d& v) { return Vector2d(-v.y(), v.x()); };
+    const double inv_c = 1. / g.confluence.norm();
+    const Vector2d n1 = perp(g.leg1), n2 = perp(g.leg2), nw = perp(g.pull);
+    // d(angle)/dC as row vectors
+    const Vector2d d_ray = perp(g.confluence) * (inv_c * inv_c);
+    const Vector2d d_leg1 = n1 * (1. / g.leg1_length);
+    const Vector2d d_leg2 = n2 * (1. / g.leg2_length);
+    const Vector2d d_pull = nw * (-1. / g.riser_length);
+    const Vector2d d_compliance =
+        f.phi * (d_pull - d_ray) + f.sig1 * (d_ray - d_leg1) + f.sig2 * (d_leg2 - d_ray);
+    const Vector2d d_tension = -g.stiffness * (g.pull + g.tension * d_compliance);
+    Matrix2d e_inv;  // E^-1
+    e_inv << g.leg2.y(), -g.leg2.x(), -g.leg1.y(), g.leg1.x();
+    e_inv *= g.inv_sin_sig12;
+    const Matrix2d d_shares =
+        e_inv * (nw * d_pull.transpose() - g.share1 * n1 * d_leg1.transpose() -
+                 g.share2 * n2 * d_leg2.transpose());
+    const Vector2d q(g.share1, g.share2);
+    Matrix2d j = (q * d_tension.transpose() + g.tension * d_shares) * e_inv.transpose();
+    j.row(0) *= inv_kh1;
+    j.row(1) *= inv_kh2;
+    return j;
+}
+
+// The Newton step for u = G(u): (I - dG/du) du = G(u) - u, by Cramer.
+inline Eigen::Vector2d stretch_newton_step(const Eigen::Vector2d& residual,
+                                           const Eigen::Matrix2d& jacobian) {
+    const Eigen::Matrix2d a = Eigen::Matrix2d::Identity() - jacobian;
+    const double inv_det = 1. / (a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0));
+    return {(a(1, 1) * residual.x() - a(0, 1) * residual.y()) * inv_det,
+            (a(0, 0) * residual.y() - a(1, 0) * residual.x()) * inv_det};
 }
 
 }  // namespace paraload

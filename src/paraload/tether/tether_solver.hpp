@@ -70,10 +70,10 @@ struct IterationPolicy {
     double phi_tolerance;      // [rad] (listing)
     double stretch_tolerance;  // [m] (converged)
     int max_passes;
-    // Converged, both legs taut, rigid suspension lines: start from the
-    // linearised solution and take Newton steps (stretch_newton_step.hpp);
-    // off, the plain map from the unstretched bridle (the tests compare).
-    bool newton_start = true;
+    // Converged, both legs taut, rigid suspension lines: exact Newton steps
+    // (stretch_newton_step.hpp); off, the plain map with Anderson
+    // acceleration (the tests compare).
+    bool newton = true;
     static IterationPolicy listing_1973() { return {Kind::listing_1973, .0083, 0., 10, false}; }
     static IterationPolicy converged() { return {Kind::converged, 0., 1e-9, 40, true}; }
 };
