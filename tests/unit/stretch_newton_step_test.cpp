@@ -55,12 +55,13 @@ MapAt map_at(const Rig& r, const Eigen::Vector2d& u) {
     MapAt m;
     m.g = Eigen::Vector2d(t * q1 / b.leg1_stiffness, t * q2 / b.leg2_stiffness);
     m.pass = {legs.confluence,
+              1. / legs.confluence.norm(),
               legs.leg1,
               legs.leg2,
-              b.leg1_length + u.x(),
-              b.leg2_length + u.y(),
+              1. / (b.leg1_length + u.x()),
+              1. / (b.leg2_length + u.y()),
               w,
-              lt,
+              1. / lt,
               t,
               k,
               q1,

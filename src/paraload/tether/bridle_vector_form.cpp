@@ -30,8 +30,10 @@ BridleLegs bridle_legs(const BridleFrame& f, double r1, double r2) {
         return g;
     }
     g.confluence = f.attach1 + along * f.axis + std::sqrt(h2) * f.left;
-    g.leg1 = (g.confluence - f.attach1) * (1. / r1);
-    g.leg2 = (g.confluence - f.attach2) * (1. / r2);
+    g.inv_leg1_length = 1. / r1;
+    g.inv_leg2_length = 1. / r2;
+    g.leg1 = (g.confluence - f.attach1) * g.inv_leg1_length;
+    g.leg2 = (g.confluence - f.attach2) * g.inv_leg2_length;
     return g;
 }
 
@@ -40,8 +42,9 @@ BridleLegs bridle_legs(const Bridle& b, double r1, double r2) {
 }
 
 PullAngles pull_angles(const BridleLegs& g, const Vector2& w) {
-    const Vector2 c = g.confluence * (1. / g.confluence.norm());
     PullAngles a;
+    a.inv_ray_length = 1. / g.confluence.norm();
+    const Vector2 c = g.confluence * a.inv_ray_length;
     a.sin_phi = cross(c, w);
     a.cos_phi = c.dot(w);
     a.sin_sig1 = cross(g.leg1, c);

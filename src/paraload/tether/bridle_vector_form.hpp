@@ -26,6 +26,7 @@ struct BridleLegs {
     Vector2 confluence;  // (A0BAR, B0BAR), eqs. 113-114
     Vector2 leg1;        // unit vector from attach point 1 to the confluence point
     Vector2 leg2;        // unit vector from attach point 2 to the confluence point
+    double inv_leg1_length, inv_leg2_length;  // 1 / LH1, 1 / LH2 (stretched)
     // The pull may lie anywhere from leg1 (phi = -sigma1) to leg2
     // (phi = sigma2) with both legs taut.
 };
@@ -54,6 +55,7 @@ struct PullAngles {
     double sin_sig12;           // sin(sigma1 + sigma2)
     double sin_sig2_minus_phi;  // sin(sigma2 - phi): leg 1's share, eq. 115
     double sin_sig1_plus_phi;   // sin(sigma1 + phi): leg 2's share, eq. 116
+    double inv_ray_length;      // 1 / |confluence point|
 };
 PullAngles pull_angles(const BridleLegs& g, const Vector2& pull);
 

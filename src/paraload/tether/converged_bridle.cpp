@@ -113,6 +113,8 @@ struct MapResult {
     bool legs_stretch;       // both legs taut and elastic, riser taut
     double share1, share2;   // each leg's tension per unit riser tension
     Vector2 pull_direction;  // unit, along the riser from the confluence point
+    double inv_length;       // 1 / LT (both legs)
+    double inv_sin_sig12;    // 1 / sin(sigma1 + sigma2) (both legs, elastic)
 };
 
 // K_phi of a pass (infinite for rigid legs; unused with a leg slack).
@@ -168,7 +170,8 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         p.elastic_suspension ? in_forebody_axes(out.end, c.att) : c.end_in_forebody_axes;
     const Vector2 riser = riser_end - out.legs.confluence;
     out.length = riser.norm();
-    const Vector2 pull = out.pull_direction = riser * (1. / out.length);
+    out.inv_length = 1. / out.length;
+    const Vector2 pull = out.pull_direction = riser * out.inv_length;
     const PullAngles& pa = out.pull = pull_angles(out.legs, pull);
     const BridleChoice bc = choose_configuration(b, r1, r2, out.legs, pa, riser_end);
     out.configuration = bc.configuration;
@@ -208,6 +211,7 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         out.next[0] = out.tension * out.share1 * c.inv_kh1;
         out.next[1] = out.tension * out.share2 * c.inv_kh2;
         out.legs_stretch = out.tension > 0.;
+        out.inv_sin_sig12 = inv_sin_sig12;
     }
     if (p.elastic_suspension) {
         RiserKinematics r = earth_riser(c, out);
@@ -219,21 +223,22 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
 }
 
 // dG/du at a pass with both legs taut and stretching (stretch_newton_step.hpp).
-Eigen::Matrix2d exact_jacobian(const SolveContext& c, const Stretch& u, const MapResult& g) {
+Eigen::Matrix2d exact_jacobian(const SolveContext& c, const MapResult& g) {
     const TetherParams& p = c.p;
     const PullAngles& a = g.pull;
     const StretchPass pass{g.legs.confluence,
+                           a.inv_ray_length,
                            g.legs.leg1,
                            g.legs.leg2,
-                           p.bridle.leg1_length + u[0],
-                           p.bridle.leg2_length + u[1],
+                           g.legs.inv_leg1_length,
+                           g.legs.inv_leg2_length,
                            g.pull_direction,
-                           g.length,
+                           g.inv_length,
                            g.tension,
                            g.stiffness,
                            g.share1,
                            g.share2,
-                           1. / a.sin_sig12,
+                           g.inv_sin_sig12,
                            a.sin_phi,
                            a.cos_phi,
                            a.sin_sig1,
@@ -335,7 +340,7 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
         previous = g.configuration;
         if (newton && g.legs_stretch) {
             const Vector2 step = stretch_newton_step(Vector2(g.next[0] - u[0], g.next[1] - u[1]),
-                                                     exact_jacobian(c, u, g));
+                                                     exact_jacobian(c, g));
             u[0] += step.x();
             u[1] += step.y();
             anderson.reset();  // its secants are of the plain map's images only

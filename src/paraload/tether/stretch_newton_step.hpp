@@ -20,14 +20,15 @@ namespace paraload {
 // One pass of the converged solve at the stretch u (both legs taut, riser
 // taut), as the exact Newton step needs it.
 struct StretchPass {
-    Eigen::Vector2d confluence;       // C, forebody axes, from the c.g.
-    Eigen::Vector2d leg1, leg2;       // e_i, unit, from attach point i to C
-    double leg1_length, leg2_length;  // r_i = LH_i + u_i
-    Eigen::Vector2d pull;             // w, unit, from C along the riser
-    double riser_length;              // LT
-    double tension, stiffness;        // T = K (LT - LT0), K
-    double share1, share2;            // q: w = q1 e1 + q2 e2
-    double inv_sin_sig12;             // 1 / cross(e1, e2)
+    Eigen::Vector2d confluence;               // C, forebody axes, from the c.g.
+    double inv_confluence_distance;           // 1 / |C|
+    Eigen::Vector2d leg1, leg2;               // e_i, unit, from attach point i to C
+    double inv_leg1_length, inv_leg2_length;  // 1 / r_i, r_i = LH_i + u_i
+    Eigen::Vector2d pull;                     // w, unit, from C along the riser
+    double inv_riser_length;                  // 1 / LT
+    double tension, stiffness;                // T = K (LT - LT0), K
+    double share1, share2;                    // q: w = q1 e1 + q2 e2
+    double inv_sin_sig12;                     // 1 / cross(e1, e2)
     // sin and cos of phi (w from the ray to C), sigma1, sigma2, for K_phi
     double sin_phi, cos_phi, sin_sig1, cos_sig1, sin_sig2, cos_sig2;
 };
@@ -74,13 +75,13 @@ inline Eigen::Matrix2d stretch_map_jacobian(const StretchPass& g, const Complian
     using Eigen::Matrix2d;
     using Eigen::Vector2d;
     const auto perp = [](const Vector2d& v) { return Vector2d(-v.y(), v.x()); };
-    const double inv_c = 1. / g.confluence.norm();
+    const double inv_c = g.inv_confluence_distance;
     const Vector2d n1 = perp(g.leg1), n2 = perp(g.leg2), nw = perp(g.pull);
     // d(angle)/dC as row vectors
     const Vector2d d_ray = perp(g.confluence) * (inv_c * inv_c);
-    const Vector2d d_leg1 = n1 * (1. / g.leg1_length);
-    const Vector2d d_leg2 = n2 * (1. / g.leg2_length);
-    const Vector2d d_pull = nw * (-1. / g.riser_length);
+    const Vector2d d_leg1 = n1 * g.inv_leg1_length;
+    const Vector2d d_leg2 = n2 * g.inv_leg2_length;
+    const Vector2d d_pull = nw * (-g.inv_riser_length);
     const Vector2d d_compliance =
         f.phi * (d_pull - d_ray) + f.sig1 * (d_ray - d_leg1) + f.sig2 * (d_leg2 - d_ray);
     const Vector2d d_tension = -g.stiffness * (g.pull + g.tension * d_compliance);
