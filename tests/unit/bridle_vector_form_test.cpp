@@ -65,19 +65,20 @@ TEST(BridleVectorForm, MatchesTheListingsGeometry) {
             EXPECT_NEAR(t.leg1, u.leg1, 1e-12);
             EXPECT_NEAR(t.leg2, u.leg2, 1e-12);
             // Eqs. 119-120 and 135 as the compliance the converged solve
-            // forms: 1 / K_phi of the stretched bridle, and of given KBT, KBL.
+            // forms: 1 / K_phi of the stretched bridle, and of given KBT,
+            // KBL, for a riser of any length along the pull.
             const double kh1 = b.leg1_stiffness, kh2 = b.leg2_stiffness;
             const BridleStiffness st = bridle_stiffness(g.SIG1, g.SIG2, kh1, kh2);
-            const BridleCompliance c = bridle_compliance(a, 1. / a.sin_sig12, 1. / kh1, 1. / kh2);
-            EXPECT_NEAR(c.transverse * st.transverse, 1., 1e-12);
-            EXPECT_NEAR(c.longitudinal * st.longitudinal, 1., 1e-12);
-            EXPECT_NEAR(pull_off_compliance(c, a.sin_phi, a.cos_phi) * pull_off_stiffness(st, phi),
-                        1., 1e-12);
-            const BridleStiffness fixed{2.5e6, 7.1e6};
-            EXPECT_NEAR(pull_off_compliance({1. / fixed.transverse, 1. / fixed.longitudinal},
-                                            a.sin_phi, a.cos_phi) *
-                            pull_off_stiffness(fixed, phi),
-                        1., 1e-12);
+            for (double length : {0.5, 61.0}) {
+                const ComplianceRatio c =
+                    stretched_compliance_ratio(v, length * pull, 1. / kh1, 1. / kh2);
+                EXPECT_NEAR(c.numerator / c.denominator * pull_off_stiffness(st, phi), 1., 1e-12);
+                const BridleStiffness fixed{2.5e6, 7.1e6};
+                const ComplianceRatio f = fixed_compliance_ratio(
+                    v, length * pull, {1. / fixed.transverse, 1. / fixed.longitudinal});
+                EXPECT_NEAR(f.numerator / f.denominator * pull_off_stiffness(fixed, phi), 1.,
+                            1e-12);
+            }
         }
     }
 }

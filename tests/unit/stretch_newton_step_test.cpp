@@ -44,11 +44,12 @@ MapAt map_at(const Rig& r, const Eigen::Vector2d& u) {
     const Eigen::Vector2d w = riser / lt;
     const PullAngles a = pull_angles(legs, w);
     const double inv_s12 = 1. / a.sin_sig12;
-    const BridleCompliance c =
+    const ComplianceRatio c =
         r.follows_stretch
-            ? bridle_compliance(a, inv_s12, 1. / b.leg1_stiffness, 1. / b.leg2_stiffness)
-            : BridleCompliance{1. / r.fixed.transverse, 1. / r.fixed.longitudinal};
-    const double f = pull_off_compliance(c, a.sin_phi, a.cos_phi);
+            ? stretched_compliance_ratio(legs, riser, 1. / b.leg1_stiffness, 1. / b.leg2_stiffness)
+            : fixed_compliance_ratio(legs, riser,
+                                     {1. / r.fixed.transverse, 1. / r.fixed.longitudinal});
+    const double f = c.numerator / c.denominator;
     const double k = 1. / (1. / (2. * r.ks) + f);
     const double t = k * (lt - r.riser_length);
     const double q1 = a.sin_sig2_minus_phi * inv_s12, q2 = a.sin_sig1_plus_phi * inv_s12;

@@ -57,12 +57,25 @@ PullAngles pull_angles(const BridleLegs& g, const Vector2& w) {
     return a;
 }
 
-BridleCompliance bridle_compliance(const PullAngles& a, double inv_sin_sig12, double inv_kh1,
-                                   double inv_kh2) {
-    const double inv_s12_squared = inv_sin_sig12 * inv_sin_sig12;
-    return {
-        (a.cos_sig2 * a.cos_sig2 * inv_kh1 + a.cos_sig1 * a.cos_sig1 * inv_kh2) * inv_s12_squared,
-        (a.sin_sig2 * a.sin_sig2 * inv_kh1 + a.sin_sig1 * a.sin_sig1 * inv_kh2) * inv_s12_squared};
+ComplianceRatio stretched_compliance_ratio(const BridleLegs& g, const Vector2& v, double inv_kh1,
+                                           double inv_kh2) {
+    // |C| sin, |C| cos of sigma1, sigma2; |C| |v| sin, cos of phi
+    const Vector2& x = g.confluence;
+    const double s1 = cross(g.leg1, x), c1 = g.leg1.dot(x);
+    const double s2 = cross(x, g.leg2), c2 = x.dot(g.leg2);
+    const double sp = cross(x, v), cp = x.dot(v);
+    const double s12 = cross(g.leg1, g.leg2);
+    const double x2 = x.squaredNorm();
+    return {cp * cp * (s2 * s2 * inv_kh1 + s1 * s1 * inv_kh2) +
+                sp * sp * (c2 * c2 * inv_kh1 + c1 * c1 * inv_kh2),
+            x2 * x2 * v.squaredNorm() * s12 * s12};
+}
+
+ComplianceRatio fixed_compliance_ratio(const BridleLegs& g, const Vector2& v,
+                                       const BridleCompliance& c) {
+    const Vector2& x = g.confluence;
+    const double sp = cross(x, v), cp = x.dot(v);
+    return {cp * cp * c.longitudinal + sp * sp * c.transverse, x.squaredNorm() * v.squaredNorm()};
 }
 
 BridleChoice choose_configuration(const Bridle& b, double r1, double r2, const BridleLegs& g,

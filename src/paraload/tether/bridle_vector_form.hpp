@@ -59,23 +59,30 @@ struct PullAngles {
 };
 PullAngles pull_angles(const BridleLegs& g, const Vector2& pull);
 
-// The bridle's compliances 1 / KBT and 1 / KBL (eqs. 119-120) from the
-// sines and cosines of the pull: (cos^2 sigma2 / KH1 + cos^2 sigma1 / KH2)
-// / sin^2(sigma1 + sigma2), and the same with sines. With
-// pull_off_compliance() the same value as 1 / pull_off_stiffness() of
-// bridle_stiffness() to a rounding, with one division instead of eight: the
-// converged solve forms it at every pass.
+// The bridle's compliances 1 / KBT and 1 / KBL (eqs. 119-120).
 struct BridleCompliance {
     double transverse;    // 1 / KBT [m/N]
     double longitudinal;  // 1 / KBL [m/N]
 };
-// `inv_sin_sig12` is 1 / sin(sigma1 + sigma2), which the caller also needs.
-BridleCompliance bridle_compliance(const PullAngles& a, double inv_sin_sig12, double inv_kh1,
-                                   double inv_kh2);
-// 1 / K_phi (eq. 135): cos^2 phi / KBL + sin^2 phi / KBT.
-inline double pull_off_compliance(const BridleCompliance& c, double sin_phi, double cos_phi) {
-    return cos_phi * cos_phi * c.longitudinal + sin_phi * sin_phi * c.transverse;
-}
+
+// 1 / K_phi, the bridle's compliance at the pull's angle (eqs. 119-120 and
+// 135: cos^2 phi / KBL + sin^2 phi / KBT, with 1 / KBL = (sin^2 sigma2 / KH1
+// + sin^2 sigma1 / KH2) / sin^2(sigma1 + sigma2) and 1 / KBT the same with
+// cosines), as numerator / denominator, from the confluence point C (not
+// normalised), the riser's vector v from it and the legs' unit vectors: the
+// sines and cosines are cross and dot products over |C| and |v|, which
+// enter squared, so no square root or division is taken before K. The
+// converged solve's tension waits on this chain at every pass. The same
+// value as 1 / pull_off_stiffness() of bridle_stiffness() to a rounding.
+struct ComplianceRatio {
+    double numerator, denominator;
+};
+// KBT, KBL of the stretched bridle (eqs. 119-120).
+ComplianceRatio stretched_compliance_ratio(const BridleLegs& g, const Vector2& riser,
+                                           double inv_kh1, double inv_kh2);
+// KBT, KBL given, as their inverses.
+ComplianceRatio fixed_compliance_ratio(const BridleLegs& g, const Vector2& riser,
+                                       const BridleCompliance& c);
 
 // Which legs are taut. The confluence point is the point nearest the
 // riser's end of the lens the two legs can reach (the intersection of the

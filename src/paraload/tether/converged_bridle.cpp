@@ -178,14 +178,14 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     out.behind_bridle = bc.behind_bridle;
     const bool both = out.configuration == BridleConfiguration::both_legs;
     double inv_sin_sig12 = 0.;
-    out.bridle_compliance = 0.;
+    ComplianceRatio compliance{0., 1.};  // 1 / K_phi
     if (both && !p.rigid_legs) {
         inv_sin_sig12 = 1. / pa.sin_sig12;
-        const BridleCompliance bc = p.stiffness_follows_stretch
-                                        ? bridle_compliance(pa, inv_sin_sig12, c.inv_kh1, c.inv_kh2)
-                                        : c.unstretched_compliance;
-        out.bridle_compliance = pull_off_compliance(bc, pa.sin_phi, pa.cos_phi);
+        compliance = p.stiffness_follows_stretch
+                         ? stretched_compliance_ratio(out.legs, riser, c.inv_kh1, c.inv_kh2)
+                         : fixed_compliance_ratio(out.legs, riser, c.unstretched_compliance);
     }
+    out.bridle_compliance = compliance.numerator / compliance.denominator;
     double unstretched = p.riser_length;
     if (!both) {
         const bool one = out.configuration == BridleConfiguration::at_attach_point1;
@@ -196,7 +196,8 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         // K = 1 / (1 / (2 KS) + 1 / K_phi), eqs. 136 and 139: the riser's
         // two lines in series with the bridle, as system_stiffness().
         out.ks = p.line_stiffness.y.front();
-        out.stiffness = 1. / (c.inv_two_ks + out.bridle_compliance);
+        out.stiffness =
+            compliance.denominator / (c.inv_two_ks * compliance.denominator + compliance.numerator);
         out.tension = out.length < unstretched ? 0. : out.stiffness * (out.length - unstretched);
         out_of_table = out_of_table || outside_table(p.line_stiffness, out.tension);
     } else {

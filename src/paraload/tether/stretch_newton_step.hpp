@@ -40,7 +40,7 @@ struct CompliancePartials {
 
 // Of 1 / K_phi = [cos^2 phi (sin^2 s2 / KH1 + sin^2 s1 / KH2) + sin^2 phi
 // (cos^2 s2 / KH1 + cos^2 s1 / KH2)] / sin^2(s1 + s2), the stretched bridle's
-// (bridle_compliance(), pull_off_compliance()), at value `f`.
+// (stretched_compliance_ratio()), at value `f`.
 inline CompliancePartials stretched_compliance_partials(const StretchPass& g, double f,
                                                         double inv_kh1, double inv_kh2) {
     const double r = g.inv_sin_sig12 * g.inv_sin_sig12;
