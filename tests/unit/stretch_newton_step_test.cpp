@@ -146,6 +146,22 @@ TEST(StretchNewtonStep, JacobianIsTheMapsDerivative) {
     EXPECT_EQ(checked, 48);
 }
 
+TEST(StretchNewtonStep, RankOneStepSolvesTheRankOneLinearMapInOneStep) {
+    // G(u) = K (d - q . u) h with h_i = q_i / KH_i: the step from any u
+    // lands on the fixed point u* = K d h / (1 + K q . h).
+    const double k = 5.5e5, d = 3.2, q1 = 0.8, q2 = 0.35, kh1 = 1.46e6, kh2 = 5.84e6;
+    const Eigen::Vector2d h(q1 / kh1, q2 / kh2);
+    auto g = [&](const Eigen::Vector2d& u) { return (k * (d - q1 * u.x() - q2 * u.y())) * h; };
+    const Eigen::Vector2d fixed = (k * d / (1. + k * (q1 * h.x() + q2 * h.y()))) * h;
+    for (const Eigen::Vector2d& u : {Eigen::Vector2d(0., 0.), Eigen::Vector2d(1.3, -0.2)}) {
+        const Eigen::Vector2d next = u + stretch_newton_step(g(u) - u, k, q1, q2, kh1, kh2);
+        EXPECT_NEAR(next.x(), fixed.x(), 1e-14);
+        EXPECT_NEAR(next.y(), fixed.y(), 1e-14);
+    }
+    // The plain image from zero is off by the factor 1 + K q . h.
+    EXPECT_GT(g(Eigen::Vector2d::Zero()).x(), 1.2 * fixed.x());
+}
+
 TEST(StretchNewtonStep, StepSolvesALinearMapAtOnce) {
     // G(u) = G0 + J u: one step from any u lands on the fixed point.
     Eigen::Matrix2d j;

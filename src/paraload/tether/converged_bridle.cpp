@@ -288,14 +288,16 @@ void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLe
 
 // The fixed point's iteration, from the unstretched bridle (u = 0). With
 // `newton` (rigid lines) each pass with both legs taut and stretching takes
-// the exact Newton step of stretch_newton_step.hpp: 3 passes at a light
-// load and 4 near the sample's peak, where the plain map with Anderson
+// a Newton step (stretch_newton_step.hpp; the first the linearised
+// solution, the later ones exact): 3 passes at a light load and 4 near the
+// sample's peak, where the plain map with Anderson
 // needs 4 and 6. Other passes (a leg slack, elastic lines, `newton` off)
 // take the plain map accelerated by Anderson. Returns the last pass's map;
 // `out` gets the passes and the flags.
 template <int N>
 MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy& policy,
                   bool newton, int max_passes, TetherSolution& out) {
+    const TetherParams& p = c.p;
     // With elastic suspension lines the plain map is barely contractive or
     // not at all (the lines' and legs' compliances are counted both in K and
     // in the geometry): mix by half.
@@ -340,8 +342,11 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
         if (pass > 1 && g.configuration != previous) anderson.reset();
         previous = g.configuration;
         if (newton && g.legs_stretch) {
-            const Vector2 step = stretch_newton_step(Vector2(g.next[0] - u[0], g.next[1] - u[1]),
-                                                     exact_jacobian(c, g));
+            const Vector2 residual(g.next[0] - u[0], g.next[1] - u[1]);
+            const Vector2 step =
+                pass == 1 ? stretch_newton_step(residual, g.stiffness, g.share1, g.share2,
+                                                p.bridle.leg1_stiffness, p.bridle.leg2_stiffness)
+                          : stretch_newton_step(residual, exact_jacobian(c, g));
             u[0] += step.x();
             u[1] += step.y();
             anderson.reset();  // its secants are of the plain map's images only
