@@ -286,6 +286,18 @@ void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLe
     }
 }
 
+// The attach points' frame: the one formed with the parameters when it is
+// the bridle's (it saves a square root and a division ahead of every
+// solve's first pass).
+BridleFrame frame_of(const TetherParams& p) {
+    const Bridle& b = p.bridle;
+    const BridleFrame& f = p.frame;
+    if (f.span > 0. && f.attach1.x() == b.attach1_axial && f.attach1.y() == b.attach1_lateral &&
+        f.attach2.x() == b.attach2_axial && f.attach2.y() == b.attach2_lateral)
+        return f;
+    return bridle_frame(b);
+}
+
 // The fixed point's iteration, from the unstretched bridle (u = 0). With
 // `newton` (rigid lines) each pass with both legs taut and stretching takes
 // a Newton step (stretch_newton_step.hpp; the first the linearised
@@ -370,7 +382,7 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         p,
         s,
         att,
-        bridle_frame(p.bridle),
+        frame_of(p),
         end,
         in_forebody_axes(end, att),
         constant_ks,

@@ -20,6 +20,7 @@
 #include "paraload/math/constants.hpp"
 #include "paraload/tether/bridle_configuration.hpp"
 #include "paraload/tether/bridle_geometry.hpp"
+#include "paraload/tether/bridle_vector_form.hpp"
 #include "paraload/tether/riser_kinematics.hpp"
 #include "paraload/tether/suspension_lines.hpp"
 
@@ -37,6 +38,10 @@ struct TetherParams {
     bool elastic_suspension = false;
     bool listing_angles = true;
     AngleConstants k = AngleConstants::exact();
+    // bridle_frame(bridle), formed once by build_model(); the converged
+    // solve forms it itself when it is not the bridle's (parameters set by
+    // hand, or the bridle changed after).
+    BridleFrame frame{};
 };
 
 // SUBR's variables that survive from one call to the next.
