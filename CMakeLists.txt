@@ -68,6 +68,20 @@ option(PARALOAD_STATIC_RUNTIME "Link libstdc++ and libgcc into the paraload comm
 if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_SANITIZE)
   target_link_options(paraload PRIVATE -static-libstdc++ -static-libgcc)
 endif()
+# Most of what the start costs beyond spawning any process is page faults,
+# about 15 us each on a virtual machine (docs/numerics.md, "Start-up"). A
+# position-dependent executable (no ASLR for its own image) has no
+# relative relocations to write into its vtables and other constant data at
+# load (-11 faults for the sample run), and --gc-sections drops the code no
+# path reaches, so fewer text pages are mapped (-6). Code generation and the
+# numbers are unchanged: -ffunction-sections and -fdata-sections only give
+# each function and object its own section for the linker to drop.
+option(PARALOAD_FAST_START "Link the paraload command non-PIE, without unreachable sections" ON)
+if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
+  target_compile_options(paraload_core PRIVATE -ffunction-sections -fdata-sections)
+  target_compile_options(paraload PRIVATE -ffunction-sections -fdata-sections)
+  target_link_options(paraload PRIVATE -no-pie -Wl,--gc-sections)
+endif()
 
 enable_testing()
 add_subdirectory(tests)
