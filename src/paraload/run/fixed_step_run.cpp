@@ -18,6 +18,7 @@
 #include "paraload/integrate/rk4_stability.hpp"
 #include "paraload/integrate/state_vector.hpp"
 #include "paraload/run/print_record_builder.hpp"
+#include "paraload/run/print_record_storage.hpp"
 #include "paraload/run/print_schedule.hpp"
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
@@ -128,6 +129,8 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     RunResult result;
     result.run_number = run_number;
     result.blocks.reserve(expected_blocks(m.input.run));
+    StoragePopulator storage;
+    storage.ahead_of(result.blocks);
     result.geometry = initial_geometry_report(m);
     RunDiagnostics diag(result, m);
     Sequence seq(m);
@@ -245,6 +248,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
         seq.observe(ts, s, e);
         check(ts, s, e, final);
         result.blocks.push_back(build_print_record(m, ts, s, e));
+        storage.ahead_of(result.blocks);
     };
 
     for (;;) {
