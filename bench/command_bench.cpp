@@ -2,7 +2,7 @@
 // process is spawned, runs and is waited for, its outputs going to
 // /dev/null. Beside it the cost of spawning /bin/true and `paraload
 // --version`, the floor any command has on this machine, so that what the
-// run itself adds can be read off (docs/numerics.md, "Speed").
+// run itself adds can be read off (docs/numerics.md, "Start-up").
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
