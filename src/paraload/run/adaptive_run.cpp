@@ -20,6 +20,7 @@
 #include "paraload/integrate/ros34pw2_stepper.hpp"
 #include "paraload/integrate/state_vector.hpp"
 #include "paraload/run/print_record_builder.hpp"
+#include "paraload/run/print_record_storage.hpp"
 #include "paraload/run/print_schedule.hpp"
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
@@ -46,6 +47,8 @@ class AdaptiveRun {
           prints_(m.input.run),
           stops_(known_stops(m)) {
         rcs_active_ = m.options.reaction_control && rcs_params_.max_torque != 0.;
+        result_.blocks.reserve(expected_blocks(m.input.run));
+        storage_.ahead_of(result_.blocks);
     }
 
     void run();
@@ -58,6 +61,12 @@ class AdaptiveRun {
             return Stepper(s.rtol, s.atol, s.jacobian_age);
         else
             return Stepper(s.rtol, s.atol);
+    }
+
+    // A printed row, its storage made resident ahead (print_record_storage.hpp).
+    void add_block(double t, const StateVector& x, const Evaluation& e) {
+        result_.blocks.push_back(build_print_record(m_, t, unpack(x), e));
+        storage_.ahead_of(result_.blocks);
     }
 
     // One evaluation of the right-hand side with the current phase.
@@ -122,6 +131,7 @@ class AdaptiveRun {
     const StepObserver* observer_;
     RunResult& result_;
     RunDiagnostics diag_;
+    StoragePopulator storage_;
     const RunControl& rc_;
     const ReactionControl& rcs_params_;
     Stepper stepper_;
@@ -262,7 +272,7 @@ void AdaptiveRun<Stepper>::observe_state() {
 template <typename Stepper>
 void AdaptiveRun<Stepper>::print_due() {
     while (prints_.next() <= t_ + prints_.tolerance()) {
-        result_.blocks.push_back(build_print_record(m_, t_, unpack(x_), e_));
+        add_block(t_, x_, e_);
         prints_.advance();
     }
 }
@@ -429,7 +439,7 @@ void AdaptiveRun<Stepper>::finish(EndReason why) {
         result_.events.push_back(
             {t_, EventKind::end_time, "T = TTT = " + fmt(rc_.end_time) + " s", true});
     result_.final_block = static_cast<int>(result_.blocks.size());
-    result_.blocks.push_back(build_print_record(m_, t_, unpack(x_), e_));
+    add_block(t_, x_, e_);
     ended_ = true;
 }
 
@@ -450,7 +460,7 @@ void AdaptiveRun<Stepper>::accept(double t1, const StateVector& x1, const Evalua
         eval(tp, xp, ep, st.print_evaluations);
         diag_.check(tp, ep);
         update_peak(tp, ep.tether.tension);
-        result_.blocks.push_back(build_print_record(m_, tp, unpack(xp), ep));
+        add_block(tp, xp, ep);
         prints_.advance();
     }
     for (const auto& [ts, ev] : flagged_) diag_.check(ts, ev);
