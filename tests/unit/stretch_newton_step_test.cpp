@@ -56,7 +56,6 @@ MapAt map_at(const Rig& r, const Eigen::Vector2d& u) {
     MapAt m;
     m.g = Eigen::Vector2d(t * q1 / b.leg1_stiffness, t * q2 / b.leg2_stiffness);
     m.pass = {legs.confluence,
-              1. / legs.confluence.norm(),
               legs.leg1,
               legs.leg2,
               1. / (b.leg1_length + u.x()),
@@ -68,12 +67,7 @@ MapAt map_at(const Rig& r, const Eigen::Vector2d& u) {
               q1,
               q2,
               inv_s12,
-              a.sin_phi,
-              a.cos_phi,
-              a.sin_sig1,
-              a.cos_sig1,
-              a.sin_sig2,
-              a.cos_sig2};
+              a};
     m.compliance = f;
     return m;
 }

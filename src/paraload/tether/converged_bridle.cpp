@@ -226,9 +226,7 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
 // dG/du at a pass with both legs taut and stretching (stretch_newton_step.hpp).
 Eigen::Matrix2d exact_jacobian(const SolveContext& c, const MapResult& g) {
     const TetherParams& p = c.p;
-    const PullAngles& a = g.pull;
     const StretchPass pass{g.legs.confluence,
-                           a.inv_ray_length,
                            g.legs.leg1,
                            g.legs.leg2,
                            g.legs.inv_leg1_length,
@@ -240,12 +238,7 @@ Eigen::Matrix2d exact_jacobian(const SolveContext& c, const MapResult& g) {
                            g.share1,
                            g.share2,
                            g.inv_sin_sig12,
-                           a.sin_phi,
-                           a.cos_phi,
-                           a.sin_sig1,
-                           a.cos_sig1,
-                           a.sin_sig2,
-                           a.cos_sig2};
+                           g.pull};
     const CompliancePartials f =
         p.stiffness_follows_stretch
             ? stretched_compliance_partials(pass, g.bridle_compliance, c.inv_kh1, c.inv_kh2)

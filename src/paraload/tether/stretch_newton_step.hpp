@@ -16,13 +16,14 @@
 
 #include <Eigen/Core>
 
+#include "paraload/tether/bridle_vector_form.hpp"
+
 namespace paraload {
 
 // One pass of the converged solve at the stretch u (both legs taut, riser
 // taut), as the exact Newton step needs it.
 struct StretchPass {
     Eigen::Vector2d confluence;               // C, forebody axes, from the c.g.
-    double inv_confluence_distance;           // 1 / |C|
     Eigen::Vector2d leg1, leg2;               // e_i, unit, from attach point i to C
     double inv_leg1_length, inv_leg2_length;  // 1 / r_i, r_i = LH_i + u_i
     Eigen::Vector2d pull;                     // w, unit, from C along the riser
@@ -30,8 +31,8 @@ struct StretchPass {
     double tension, stiffness;                // T = K (LT - LT0), K
     double share1, share2;                    // q: w = q1 e1 + q2 e2
     double inv_sin_sig12;                     // 1 / cross(e1, e2)
-    // sin and cos of phi (w from the ray to C), sigma1, sigma2, for K_phi
-    double sin_phi, cos_phi, sin_sig1, cos_sig1, sin_sig2, cos_sig2;
+    // phi (w from the ray to C), sigma1, sigma2 and 1 / |C| (pull_angles())
+    PullAngles angles;
 };
 
 // How 1 / K_phi depends on the angles, for the Jacobian below.
@@ -45,21 +46,26 @@ struct CompliancePartials {
 inline CompliancePartials stretched_compliance_partials(const StretchPass& g, double f,
                                                         double inv_kh1, double inv_kh2) {
     const double r = g.inv_sin_sig12 * g.inv_sin_sig12;
-    const double cos_2phi = g.cos_phi * g.cos_phi - g.sin_phi * g.sin_phi;
-    const double cot12 = (g.cos_sig1 * g.cos_sig2 - g.sin_sig1 * g.sin_sig2) * g.inv_sin_sig12;
-    return {2. * g.sin_phi * g.cos_phi *
-                ((g.cos_sig2 * g.cos_sig2 - g.sin_sig2 * g.sin_sig2) * inv_kh1 +
-                 (g.cos_sig1 * g.cos_sig1 - g.sin_sig1 * g.sin_sig1) * inv_kh2) *
+    const double cos_2phi =
+        g.angles.cos_phi * g.angles.cos_phi - g.angles.sin_phi * g.angles.sin_phi;
+    const double cot12 =
+        (g.angles.cos_sig1 * g.angles.cos_sig2 - g.angles.sin_sig1 * g.angles.sin_sig2) *
+        g.inv_sin_sig12;
+    return {2. * g.angles.sin_phi * g.angles.cos_phi *
+                ((g.angles.cos_sig2 * g.angles.cos_sig2 - g.angles.sin_sig2 * g.angles.sin_sig2) *
+                     inv_kh1 +
+                 (g.angles.cos_sig1 * g.angles.cos_sig1 - g.angles.sin_sig1 * g.angles.sin_sig1) *
+                     inv_kh2) *
                 r,
-            2. * g.sin_sig1 * g.cos_sig1 * inv_kh2 * cos_2phi * r - 2. * f * cot12,
-            2. * g.sin_sig2 * g.cos_sig2 * inv_kh1 * cos_2phi * r - 2. * f * cot12};
+            2. * g.angles.sin_sig1 * g.angles.cos_sig1 * inv_kh2 * cos_2phi * r - 2. * f * cot12,
+            2. * g.angles.sin_sig2 * g.angles.cos_sig2 * inv_kh1 * cos_2phi * r - 2. * f * cot12};
 }
 
 // The same for KBT, KBL fixed (the unstretched bridle's): 1 / K_phi =
 // cos^2 phi / KBL + sin^2 phi / KBT depends on phi alone.
 inline CompliancePartials fixed_compliance_partials(const StretchPass& g, double inv_transverse,
                                                     double inv_longitudinal) {
-    return {2. * g.sin_phi * g.cos_phi * (inv_transverse - inv_longitudinal), 0., 0.};
+    return {2. * g.angles.sin_phi * g.angles.cos_phi * (inv_transverse - inv_longitudinal), 0., 0.};
 }
 
 // dG/du of the stretch map G(u) = T(u) h(u), h_i = q_i / KH_i, exactly:
@@ -76,7 +82,7 @@ inline Eigen::Matrix2d stretch_map_jacobian(const StretchPass& g, const Complian
     using Eigen::Matrix2d;
     using Eigen::Vector2d;
     const auto perp = [](const Vector2d& v) { return Vector2d(-v.y(), v.x()); };
-    const double inv_c = g.inv_confluence_distance;
+    const double inv_c = g.angles.inv_ray_length;
     const Vector2d n1 = perp(g.leg1), n2 = perp(g.leg2), nw = perp(g.pull);
     // d(angle)/dC as row vectors
     const Vector2d d_ray = perp(g.confluence) * (inv_c * inv_c);
