@@ -87,10 +87,20 @@ TEST(PrintRecordStorage, ResidentAheadOfTheWritesAndNoMoreThanAChunk) {
     storage.ahead_of(blocks);
     const auto begin = reinterpret_cast<std::uintptr_t>(blocks.data());
     const std::size_t per_chunk = StoragePopulator::kChunk / sizeof(PrintRecord);
+    // Under AddressSanitizer every write also touches its shadow memory,
+    // whose fresh pages fault whatever the storage does: the count is not
+    // the storage's there, and only the residency is checked.
+#if defined(__SANITIZE_ADDRESS__)
+    constexpr bool count_faults = false;
+#else
+    constexpr bool count_faults = true;
+#endif
     for (std::size_t i = 0; i < 3 * per_chunk; ++i) {
         const long before = minor_faults();
         blocks.push_back(record(static_cast<int>(i)));
-        EXPECT_EQ(minor_faults(), before) << "block " << i << " faulted";
+        if (count_faults) {
+            EXPECT_EQ(minor_faults(), before) << "block " << i << " faulted";
+        }
         storage.ahead_of(blocks);
     }
     const std::uintptr_t written = begin + blocks.size() * sizeof(PrintRecord);
