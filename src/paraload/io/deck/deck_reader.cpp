@@ -72,12 +72,32 @@ struct Card {
 // the problems collected so far are reported with it.
 struct Stop {};
 
-// Name -> card number, for the messages of validate_case().
-using CardMap = std::map<std::string, int>;
+// Name -> card number, for the messages of validate_case(). A flat vector
+// in the order the cards are read, searched from the end (the last card set
+// for a name wins, as a map's assignment did): it is read only for the
+// fields a problem names, and the sample's thousand-odd fields in a
+// std::map were ~110 KB of fresh heap, ~30 page faults of a cold run
+// (docs/numerics.md, "Start-up").
+class CardMap {
+  public:
+    void set(std::string name, int card) { entries_.emplace_back(std::move(name), card); }
+    void reserve(std::size_t n) { entries_.reserve(n); }
+    // The card last set for `name`, or nullptr.
+    const int* find(const std::string& name) const {
+        for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
+            if (it->first == name) return &it->second;
+        return nullptr;
+    }
+
+  private:
+    std::vector<std::pair<std::string, int>> entries_;
+};
 
 class DeckParser {
   public:
     DeckParser(std::string_view text, std::string file) : file_(std::move(file)) {
+        // The common cards' fields: eight 8 x 16 tables, the arrays, the titles.
+        common_cards_.reserve(8 * 128 + 256);
         std::size_t start = 0;
         while (start < text.size()) {
             auto end = text.find('\n', start);
@@ -92,7 +112,7 @@ class DeckParser {
     Deck parse() {
         try {
             if (std::all_of(lines_.begin(), lines_.end(),
-                            [](const std::string& l) { return l.empty() || blank(l); })) {
+                            [](std::string_view l) { return l.empty() || blank(l); })) {
                 add(1, {},
                     "expected ATMOS (text card: the atmosphere's name), found " +
                         std::string(lines_.empty() ? "an empty file"
@@ -130,7 +150,7 @@ class DeckParser {
             add(number, {}, "expected " + expected + ", found end of file" + at_end);
             throw Stop{};
         }
-        const std::string& raw = lines_[next_++];
+        const std::string_view raw = lines_[next_++];
         Card card{number, std::string(kColumns, ' '), true};
         for (std::size_t i = 0; i < raw.size(); ++i) {
             const auto byte = static_cast<unsigned char>(raw[i]);
@@ -195,7 +215,7 @@ class DeckParser {
         std::vector<double> v;
         for (std::size_t k = 0; k < names.size(); ++k) {
             v.push_back(field(card, static_cast<int>(k), names[k]));
-            cards[names[k]] = card.number;
+            cards.set(names[k], card.number);
         }
         unused_blank(card, static_cast<int>(names.size()), join(names));
         return v;
@@ -203,7 +223,7 @@ class DeckParser {
 
     std::string text_card(const std::string& name, const std::string& expected, CardMap& cards) {
         const Card card = take(name + " (text card: " + expected + ")");
-        cards[name] = card.number;
+        cards.set(name, card.number);
         return card.usable ? trim_right(card.columns) : std::string();
     }
 
@@ -215,7 +235,7 @@ class DeckParser {
             std::vector<std::string> names;
             for (int i = first; i <= last; ++i) names.push_back(indexed(name, i));
             const Card card = take(names.front() + "-" + names.back());
-            if (first == 1) common_cards_[name] = card.number;
+            if (first == 1) common_cards_.set(name, card.number);
             const auto values = numeric_card(card, names, common_cards_);
             v.insert(v.end(), values.begin(), values.end());
         }
@@ -232,7 +252,7 @@ class DeckParser {
                     names.push_back(indexed(name, i, j));
                 }
                 const Card card = take(names.front() + "-" + names.back());
-                if (i == 1 && half == 0) common_cards_[name] = card.number;
+                if (i == 1 && half == 0) common_cards_.set(name, card.number);
                 const auto values = numeric_card(card, names, common_cards_);
                 v.insert(v.end(), values.begin(), values.end());
             }
@@ -506,8 +526,8 @@ class DeckParser {
     // name's card), "CCA" (the table's first card).
     int card_of(std::string field, const CardMap& run) const {
         for (int attempt = 0; attempt < 3; ++attempt) {
-            if (auto it = run.find(field); it != run.end()) return it->second;
-            if (auto it = common_cards_.find(field); it != common_cards_.end()) return it->second;
+            if (const int* card = run.find(field)) return *card;
+            if (const int* card = common_cards_.find(field)) return *card;
             if (attempt == 0) {
                 int depth = 0;
                 for (std::size_t i = 0; i < field.size(); ++i) {
@@ -567,7 +587,9 @@ class DeckParser {
                                                   "CCAP", "CCNP", "CCMP", "CCMQP"};
 
     std::string file_;
-    std::vector<std::string> lines_;
+    // The deck's lines: views into the text parse_deck() was given, which
+    // outlives the parser (no copy of each card on the heap).
+    std::vector<std::string_view> lines_;
     std::size_t next_ = 0;
     std::vector<InputProblem> problems_;
     CardMap common_cards_;
