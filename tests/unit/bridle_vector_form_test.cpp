@@ -91,31 +91,6 @@ TEST(BridleVectorForm, LegsThatCannotMeetGiveNaN) {
     EXPECT_TRUE(std::isnan(bridle_geometry(20.0, 6.0, b, AngleConstants::exact()).A0BAR));
 }
 
-TEST(BridleVectorForm, SolveUsesTheModelsFrameOnlyWhileItIsTheBridles) {
-    const Deck deck = read_deck_file(PARALOAD_TEST_DATA "/validation/data/sample.deck");
-    const Model m = build_model(deck.runs.at(0), ModelOptions::manual());
-    const BridleFrame fresh = bridle_frame(m.tether.bridle);
-    EXPECT_EQ(m.tether.frame.span, fresh.span);
-    EXPECT_EQ(m.tether.frame.axis, fresh.axis);
-    State s = initial_state(m);
-    s.decelerator.x -= 0.8;
-    const Attitudes att{std::sin(s.forebody.pitch), std::cos(s.forebody.pitch),
-                        std::sin(s.decelerator.pitch), std::cos(s.decelerator.pitch)};
-    // A bridle changed after the model was built: the stale frame is not used.
-    TetherParams moved = m.tether;
-    moved.bridle.attach2_axial += 0.3;
-    TetherParams rebuilt = moved;
-    rebuilt.frame = bridle_frame(rebuilt.bridle);
-    TetherMemory a = m.reference, b = m.reference, c = m.reference;
-    const IterationPolicy policy = IterationPolicy::converged();
-    const TetherSolution x = solve_tether(moved, s, att, a, policy, nullptr);
-    const TetherSolution y = solve_tether(rebuilt, s, att, b, policy, nullptr);
-    EXPECT_EQ(x.tension, y.tension);
-    EXPECT_EQ(x.ends.ABAR, y.ends.ABAR);
-    const TetherSolution z = solve_tether(m.tether, s, att, c, policy, nullptr);
-    EXPECT_NE(z.ends.ABAR, x.ends.ABAR);
-}
-
 TEST(BridleVectorForm, ConvergedSolveIsTheListingIterationsFixedPoint) {
     // The listing's loop, from the same unstretched start, with a tolerance
     // of 1e-14 rad and as many passes as it needs, converges (slowly, ~0.4

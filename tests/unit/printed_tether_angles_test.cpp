@@ -69,7 +69,7 @@ TEST(PrintedTetherAngles, OnDemandAnglesAreTheOnesFormedAtEveryEvaluationBefore)
         EXPECT_NEAR(c.riser.PHI, std::remainder(m.k.half_pi - s.forebody.pitch - nu - chi, 2 * pi),
                     4e-15)
             << t;
-        EXPECT_EQ(c.riser.PHI, std::atan2(w.sin_phi, w.cos_phi));
+        EXPECT_EQ(c.riser.PHI, std::atan2(w.pull.sin_phi, w.pull.cos_phi));
         EXPECT_EQ(c.riser.PHI, pull_off_angle(w));
         EXPECT_EQ(pull_off_angle(c), c.riser.PHI);
         EXPECT_EQ(c.riser.CHID, w.riser.CHID);

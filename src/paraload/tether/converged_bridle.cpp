@@ -279,18 +279,6 @@ void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLe
     }
 }
 
-// The attach points' frame: the one formed with the parameters when it is
-// the bridle's (it saves a square root and a division ahead of every
-// solve's first pass).
-BridleFrame frame_of(const TetherParams& p) {
-    const Bridle& b = p.bridle;
-    const BridleFrame& f = p.frame;
-    if (f.span > 0. && f.attach1.x() == b.attach1_axial && f.attach1.y() == b.attach1_lateral &&
-        f.attach2.x() == b.attach2_axial && f.attach2.y() == b.attach2_lateral)
-        return f;
-    return bridle_frame(b);
-}
-
 // The fixed point's iteration, from the unstretched bridle (u = 0). With
 // `newton` (rigid lines) each pass with both legs taut and stretching takes
 // a Newton step (stretch_newton_step.hpp; the first the linearised
@@ -375,7 +363,7 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         p,
         s,
         att,
-        frame_of(p),
+        bridle_frame(p.bridle),
         end,
         in_forebody_axes(end, att),
         constant_ks,
@@ -419,12 +407,7 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         const double nan = std::numeric_limits<double>::quiet_NaN();
         out.riser.CHI = out.riser.MU = out.riser.PHI = out.ends.LAM = nan;
         out.sector1 = out.sector2 = nan;
-        out.sin_phi = g.pull.sin_phi;
-        out.cos_phi = g.pull.cos_phi;
-        out.sin_sig1 = g.pull.sin_sig1;
-        out.cos_sig1 = g.pull.cos_sig1;
-        out.sin_sig2 = g.pull.sin_sig2;
-        out.cos_sig2 = g.pull.cos_sig2;
+        out.pull = g.pull;
         out.angles_pending = true;
     }
     return out;
@@ -446,15 +429,15 @@ void complete_angles(const TetherParams& p, const State& s, TetherSolution& w) {
 }
 
 double pull_off_angle(const TetherSolution& w) {
-    return w.angles_pending ? std::atan2(w.sin_phi, w.cos_phi) : w.riser.PHI;
+    return w.angles_pending ? std::atan2(w.pull.sin_phi, w.pull.cos_phi) : w.riser.PHI;
 }
 
 double sector_limit1(const TetherSolution& w) {
-    return w.angles_pending ? std::atan2(w.sin_sig1, w.cos_sig1) : w.sector1;
+    return w.angles_pending ? std::atan2(w.pull.sin_sig1, w.pull.cos_sig1) : w.sector1;
 }
 
 double sector_limit2(const TetherSolution& w) {
-    return w.angles_pending ? std::atan2(w.sin_sig2, w.cos_sig2) : w.sector2;
+    return w.angles_pending ? std::atan2(w.pull.sin_sig2, w.pull.cos_sig2) : w.sector2;
 }
 
 TetherSolution solve_converged_bridle(const TetherParams& p, const State& s, const Attitudes& att,

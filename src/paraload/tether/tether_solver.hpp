@@ -38,10 +38,6 @@ struct TetherParams {
     bool elastic_suspension = false;
     bool listing_angles = true;
     AngleConstants k = AngleConstants::exact();
-    // bridle_frame(bridle), formed once by build_model(); the converged
-    // solve forms it itself when it is not the bridle's (parameters set by
-    // hand, or the bridle changed after).
-    BridleFrame frame{};
 };
 
 // SUBR's variables that survive from one call to the next.
@@ -75,7 +71,8 @@ struct IterationPolicy {
     double phi_tolerance;      // [rad] (listing)
     double stretch_tolerance;  // [m] (converged)
     int max_passes;
-    // Converged, both legs taut, rigid suspension lines: exact Newton steps
+    // Converged, both legs taut, rigid suspension lines: Newton steps, the
+    // first the linearised solution, the later ones exact
     // (stretch_newton_step.hpp); off, the plain map with Anderson
     // acceleration (the tests compare).
     bool newton = true;
@@ -103,13 +100,11 @@ struct TetherSolution {
     // Converged solve with both legs taut: the angles the right-hand side
     // does not read are not formed (NaN) until complete_angles(): CHI, MU,
     // the confluence point's angle LAM (= NU), and PHI and the sector limits
-    // SIG1, SIG2 (`sector1`, `sector2`), kept meanwhile as sines and cosines
-    // below. PHI's rate PHID is formed. pull_off_angle() and
+    // SIG1, SIG2 (`sector1`, `sector2`), kept meanwhile as the sines and
+    // cosines of `pull`. PHI's rate PHID is formed. pull_off_angle() and
     // sector_limit1/2() read PHI and the limits either way.
     bool angles_pending = false;
-    double sin_phi = 0, cos_phi = 1;    // PHI (pending)
-    double sin_sig1 = 0, cos_sig1 = 1;  // SIG1 (pending)
-    double sin_sig2 = 0, cos_sig2 = 1;  // SIG2 (pending)
+    PullAngles pull{};  // the last pass's (pending)
 };
 
 // Solves the riser at state `s`. `memory` is read and updated (lagged) or
