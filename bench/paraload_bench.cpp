@@ -57,6 +57,7 @@ void BM_RhsManual(benchmark::State& state, bool loaded) {
         benchmark::DoNotOptimize(e.acceleration);
     }
     state.counters["bridle_passes"] = e.tether.passes;
+    state.counters["first_order_last_pass"] = e.tether.last_pass_first_order ? 1 : 0;
 }
 BENCHMARK_CAPTURE(BM_RhsManual, start, false);
 BENCHMARK_CAPTURE(BM_RhsManual, loaded, true);

@@ -5,8 +5,10 @@
 //       instructions of 20000 evaluations at the benchmark's state (start: T = 0,
 //       loaded: T = 2.1 s), and nothing else: collection runs only around them
 //   build-speed/bench/rhs_profile passes
-//       the converged bridle's passes at every step of the sample (14 s) and of
-//       the full descent, dopri5 at its defaults, under the manual's equations
+//       the converged bridle's passes (the map's evaluations) at every step of
+//       the sample (14 s) and of the full descent, dopri5 at its defaults,
+//       under the manual's equations, and how often the last pass was the
+//       first-order update (IterationPolicy::extrapolate_last_pass)
 #include <valgrind/callgrind.h>
 
 #include <cmath>
@@ -58,20 +60,21 @@ int profile(bool loaded, long n) {
 void pass_histogram(const char* name, const Case& c) {
     const Model m = build_model(c, ModelOptions::manual());
     std::map<int, long> count;
-    long total = 0, evaluations = 0;
+    long total = 0, evaluations = 0, first_order = 0;
     StepObserver observer;
     observer.on_step = [&](double t, const State& s, const Evaluation&) {
         Evaluation e{};
         evaluate(m, t, s, ReactionControlState{}, e);
         ++count[e.tether.passes];
         total += e.tether.passes;
+        first_order += e.tether.last_pass_first_order ? 1 : 0;
         ++evaluations;
     };
     run_case(m, 1, default_integrator(m.options), &observer);
     std::printf("%s: %ld states, %.2f passes on average;", name, evaluations,
                 static_cast<double>(total) / static_cast<double>(evaluations));
     for (const auto& [passes, n] : count) std::printf(" %d: %ld", passes, n);
-    std::printf("\n");
+    std::printf("; the last pass by its first-order update at %ld\n", first_order);
 }
 
 }  // namespace

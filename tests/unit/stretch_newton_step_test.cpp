@@ -223,23 +223,77 @@ TEST(ConvergedBridleNewtonStart, SameFixedPointAsThePlainIterationInFewerPasses)
     EXPECT_LE(passes_newton, passes_plain - static_cast<int>(states.size()) * 3 / 4);
 }
 
+int passes_at(const Model& m, const State& s, const IterationPolicy& policy) {
+    TetherMemory memory = m.reference;
+    return solve_tether(m.tether, s, attitudes_of(s), memory, policy, nullptr).passes;
+}
+
 TEST(ConvergedBridleNewtonStart, PassesAtTheBenchmarksStates) {
     const Model m = sample_manual();
+    IterationPolicy by_the_map = IterationPolicy::converged();
+    by_the_map.extrapolate_last_pass = false;
     const State start = initial_state(m);
-    TetherMemory a = m.reference;
-    EXPECT_EQ(
-        solve_tether(m.tether, start, attitudes_of(start), a, IterationPolicy::converged(), nullptr)
-            .passes,
-        3);
-    const std::vector<State> states = sample_states(m);
-    int most = 0;
-    for (const State& s : states) {
-        TetherMemory b = m.reference;
-        most = std::max(most, solve_tether(m.tether, s, attitudes_of(s), b,
-                                           IterationPolicy::converged(), nullptr)
-                                  .passes);
+    // T = 0: 2 passes and the last by its first-order update; 3 by the map.
+    EXPECT_EQ(passes_at(m, start, IterationPolicy::converged()), 2);
+    EXPECT_EQ(passes_at(m, start, by_the_map), 3);
+    int most = 0, most_by_the_map = 0;
+    for (const State& s : sample_states(m)) {
+        most = std::max(most, passes_at(m, s, IterationPolicy::converged()));
+        most_by_the_map = std::max(most_by_the_map, passes_at(m, s, by_the_map));
     }
-    EXPECT_LE(most, 4);
+    EXPECT_EQ(most, 3);
+    EXPECT_EQ(most_by_the_map, 4);
+}
+
+// The last pass by its first-order update (IterationPolicy::
+// extrapolate_last_pass) against the fixed point solved by the map to the
+// last bits (the stretch to 1e-14 m): within 1e-11 m (1 % of the solve's
+// tolerance), where the map's own last pass at the 1e-9 m tolerance may be
+// 1e-9 m off. A wrong term of the update is off by the last step's size
+// (4e-8 m at T = 0, 8e-7 m at the peak). Both forms of K_phi (eqs. 119-120
+// of the stretched bridle, or its unstretched KBT, KBL), and the listing's
+// angles (SIG1, SIG2 then formed from the legs at once).
+TEST(ConvergedBridleNewtonStart, FirstOrderLastPassIsTheFixedPoint) {
+    struct Variant {
+        bool follows_stretch, listing_angles;
+    };
+    for (const Variant v : {Variant{true, false}, Variant{false, false}, Variant{true, true}}) {
+        Model m = sample_manual();
+        m.tether.stiffness_follows_stretch = v.follows_stretch;
+        m.tether.listing_angles = v.listing_angles;
+        IterationPolicy exact = IterationPolicy::converged();
+        exact.extrapolate_last_pass = false;
+        exact.stretch_tolerance = 1e-14;
+        std::vector<State> states = sample_states(m);
+        states.push_back(initial_state(m));
+        int first_order = 0;
+        for (const State& s : states) {
+            TetherMemory a = m.reference, b = m.reference;
+            TetherSolution n = solve_tether(m.tether, s, attitudes_of(s), a,
+                                            IterationPolicy::converged(), nullptr);
+            TetherSolution x = solve_tether(m.tether, s, attitudes_of(s), b, exact, nullptr);
+            ASSERT_TRUE(n.converged);
+            ASSERT_TRUE(x.converged);
+            ASSERT_FALSE(x.last_pass_first_order);
+            first_order += n.last_pass_first_order ? 1 : 0;
+            EXPECT_EQ(n.configuration, x.configuration);
+            EXPECT_NEAR(n.ends.ABAR, x.ends.ABAR, 1e-11);
+            EXPECT_NEAR(n.ends.BBAR, x.ends.BBAR, 1e-11);
+            EXPECT_NEAR(n.riser.LT, x.riser.LT, 1e-11);
+            EXPECT_NEAR(n.stiffness, x.stiffness, 1e-11 * x.stiffness);
+            EXPECT_NEAR(n.tension, x.tension, 1e-11 * x.stiffness);
+            EXPECT_NEAR(pull_off_angle(n), pull_off_angle(x), 1e-11);
+            EXPECT_NEAR(sector_limit1(n), sector_limit1(x), 1e-11);
+            EXPECT_NEAR(sector_limit2(n), sector_limit2(x), 1e-11);
+            complete_angles(m.tether, s, n);
+            complete_angles(m.tether, s, x);
+            EXPECT_NEAR(n.riser.CHI, x.riser.CHI, 1e-11);
+            EXPECT_NEAR(n.riser.MU, x.riser.MU, 1e-11);
+            EXPECT_NEAR(n.ends.LAM, x.ends.LAM, 1e-11);
+        }
+        // The update stood for the last pass at every state with both legs taut.
+        EXPECT_EQ(first_order, static_cast<int>(states.size()));
+    }
 }
 
 }  // namespace

@@ -332,8 +332,8 @@ TEST(TetherSolver, ConstantSpringTableNeedsNoSubstitution) {
 
 TEST(TetherSolver, ConvergedNonConvergenceCountsBothAttempts) {
     // Two passes allowed: the Newton-started iteration and then the plain
-    // one run out of them (the sample's first call needs 3 and 4), and the
-    // passes of both are reported.
+    // one run out of them (the sample's first call needs 2, the second not
+    // by the map, and 4), and the passes of both are reported.
     const Model manual = sample_manual();
     const Sample s{manual, initial_state(manual)};
     IterationPolicy short_policy = IterationPolicy::converged();
@@ -349,7 +349,8 @@ TEST(TetherSolver, ConvergedNonConvergenceCountsBothAttempts) {
     const TetherSolution ok = solve_tether(manual.tether, s.state, attitudes_of(s.state), again,
                                            IterationPolicy::converged(), nullptr);
     EXPECT_TRUE(ok.converged);
-    EXPECT_EQ(ok.passes, 3);
+    EXPECT_EQ(ok.passes, 2);
+    EXPECT_TRUE(ok.last_pass_first_order);
 }
 
 }  // namespace

@@ -223,28 +223,81 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     }
 }
 
-// dG/du at a pass with both legs taut and stretching (stretch_newton_step.hpp).
-Eigen::Matrix2d exact_jacobian(const SolveContext& c, const MapResult& g) {
-    const TetherParams& p = c.p;
-    const StretchPass pass{g.legs.confluence,
-                           g.legs.leg1,
-                           g.legs.leg2,
-                           g.legs.inv_leg1_length,
-                           g.legs.inv_leg2_length,
-                           g.pull_direction,
-                           g.inv_length,
-                           g.tension,
-                           g.stiffness,
-                           g.share1,
-                           g.share2,
-                           g.inv_sin_sig12,
-                           g.pull};
+// A pass with both legs taut and stretching, as stretch_newton_step.hpp
+// reads it.
+StretchPass stretch_pass(const MapResult& g) {
+    return {g.legs.confluence,
+            g.legs.leg1,
+            g.legs.leg2,
+            g.legs.inv_leg1_length,
+            g.legs.inv_leg2_length,
+            g.pull_direction,
+            g.inv_length,
+            g.tension,
+            g.stiffness,
+            g.share1,
+            g.share2,
+            g.inv_sin_sig12,
+            g.pull};
+}
+
+// How the pass's geometry moves with the confluence point (stretch_newton_step.hpp).
+StretchSensitivity sensitivity(const SolveContext& c, const MapResult& g, const StretchPass& pass) {
     const CompliancePartials f =
-        p.stiffness_follows_stretch
+        c.p.stiffness_follows_stretch
             ? stretched_compliance_partials(pass, g.bridle_compliance, c.inv_kh1, c.inv_kh2)
             : fixed_compliance_partials(pass, c.unstretched_compliance.transverse,
                                         c.unstretched_compliance.longitudinal);
-    return stretch_map_jacobian(pass, f, c.inv_kh1, c.inv_kh2);
+    return stretch_sensitivity(pass, f);
+}
+
+// (sin a, cos a) turned by a small angle, to first order.
+void turn(double& sin_a, double& cos_a, double by) {
+    const double s = sin_a;
+    sin_a += cos_a * by;
+    cos_a -= s * by;
+}
+
+// The last pass, at u + du, from the pass `g` at u to first order in du
+// (IterationPolicy::extrapolate_last_pass): the confluence point moved by
+// dC = E^-T du, the legs, the ray and the riser turned, 1 / K_phi moved by
+// its gradient (stretch_newton_step.hpp). Only what the solve reads of its
+// last pass is formed: the confluence point, the legs' directions (the
+// printed SIG1, SIG2 with the listing's angles), 1 / K_phi and the pull's
+// sines and cosines of phi, sigma1 and sigma2; the tension and the riser
+// then follow from the confluence point as after any pass. The members no
+// later step reads (the pass's own tension, K, shares, riser, next stretch,
+// sin(sigma1 + sigma2), 1 / |C|) are NaN. False,
+// and `g` unchanged, if the update leaves the two-leg configuration or
+// slackens the riser: the full pass decides those.
+bool first_order_pass(MapResult& g, const StretchSensitivity& d, const Vector2& du) {
+    const Vector2 dc = d.e_inv.transpose() * du;
+    const double turn_ray = d.ray.dot(dc), turn1 = d.leg1.dot(dc), turn2 = d.leg2.dot(dc),
+                 turn_pull = d.pull.dot(dc);
+    PullAngles a = g.pull;
+    // sines of sigma1 + phi and sigma2 - phi (the configuration's test) by their cosines
+    const double cos_sig1_plus_phi = a.cos_sig1 * a.cos_phi - a.sin_sig1 * a.sin_phi;
+    const double cos_sig2_minus_phi = a.cos_sig2 * a.cos_phi + a.sin_sig2 * a.sin_phi;
+    a.sin_sig1_plus_phi += cos_sig1_plus_phi * (turn_pull - turn1);
+    a.sin_sig2_minus_phi += cos_sig2_minus_phi * (turn2 - turn_pull);
+    const double tension = g.tension + d.tension.dot(dc);
+    if (!(a.sin_sig1_plus_phi >= 0. && a.sin_sig2_minus_phi >= 0. && tension > 0.)) return false;
+    turn(a.sin_phi, a.cos_phi, turn_pull - turn_ray);
+    turn(a.sin_sig1, a.cos_sig1, turn_ray - turn1);
+    turn(a.sin_sig2, a.cos_sig2, turn2 - turn_ray);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    a.sin_sig12 = a.inv_ray_length = nan;
+    g.pull = a;
+    g.legs.confluence += dc;
+    g.legs.leg1 += quarter_left(g.legs.leg1) * turn1;
+    g.legs.leg2 += quarter_left(g.legs.leg2) * turn2;
+    g.bridle_compliance += d.compliance.dot(dc);
+    g.legs.inv_leg1_length = g.legs.inv_leg2_length = nan;
+    g.tension = g.stiffness = g.share1 = g.share2 = g.length = g.inv_length = nan;
+    g.inv_sin_sig12 = nan;
+    g.pull_direction = Vector2(nan, nan);
+    g.next.setConstant(nan);
+    return true;
 }
 
 // SUBR's variables from the last pass: the confluence point, the
@@ -279,14 +332,54 @@ void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLe
     }
 }
 
+// When the Newton steps may stop a pass early (IterationPolicy::
+// extrapolate_last_pass). Newton's convergence is quadratic: each step's
+// errors are the last ones times the square of the steps' ratio theta =
+// |du_k| / |du_k-1|. Two are measured at every pass: the residual |G(u) -
+// u| (the stretch's) and how far the confluence point lies from where the
+// last pass's first-order update put it (the geometry's). The pass at
+// u_k + du_k is taken to first order instead of by the map when both,
+// times theta^2, are within 1 % of the tolerance: the geometry and the
+// stretch are then at least as near the fixed point as the full pass's
+// test would require of them (at the sample's peak: residuals 1.8 m, 1.2e-2,
+// 8e-7 m, the third step's theta^2 ~ 4e-9).
+class NewtonSettling {
+  public:
+    void reset() { have_step_ = false; }
+    // Call at pass k >= 2, before stepped(): whether the update by `step`
+    // may stand for pass k + 1.
+    bool last_step(const MapResult& g, const Vector2& residual, const Vector2& step,
+                   double tolerance) const {
+        if (!have_step_ || !(last_step_norm_ > 0.)) return false;
+        const double geometry_error =
+            (g.legs.confluence - predicted_confluence_).template lpNorm<Eigen::Infinity>();
+        const double error = std::max(residual.template lpNorm<Eigen::Infinity>(), geometry_error);
+        const double theta = step.template lpNorm<Eigen::Infinity>() / last_step_norm_;
+        return error * theta * theta <= 1e-2 * tolerance;
+    }
+    // A Newton step `step` taken from the pass `g`, whose legs give E^-1
+    // (legs_inverse()).
+    void stepped(const MapResult& g, const Eigen::Matrix2d& e_inv, const Vector2& step) {
+        predicted_confluence_ = g.legs.confluence + e_inv.transpose() * step;
+        last_step_norm_ = step.template lpNorm<Eigen::Infinity>();
+        have_step_ = true;
+    }
+
+  private:
+    bool have_step_ = false;
+    double last_step_norm_ = 0.;
+    Vector2 predicted_confluence_ = Vector2::Zero();
+};
+
 // The fixed point's iteration, from the unstretched bridle (u = 0). With
 // `newton` (rigid lines) each pass with both legs taut and stretching takes
 // a Newton step (stretch_newton_step.hpp; the first the linearised
-// solution, the later ones exact): 3 passes at a light load and 4 near the
-// sample's peak, where the plain map with Anderson
-// needs 4 and 6. Other passes (a leg slack, elastic lines, `newton` off)
-// take the plain map accelerated by Anderson. Returns the last pass's map;
-// `out` gets the passes and the flags.
+// solution, the later ones exact), and once the steps have settled the last
+// pass is their first-order update (first_order_pass()): the map evaluated
+// 2 times at a light load and 3 near the sample's peak, where the plain map
+// with Anderson needs 4 and 6. Other passes (a leg slack, elastic lines,
+// `newton` off) take the plain map accelerated by Anderson. Returns the
+// last pass; `out` gets the passes and the flags.
 template <int N>
 MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy& policy,
                   bool newton, int max_passes, TetherSolution& out) {
@@ -301,7 +394,10 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
     Stretch u = Stretch::Zero();
     double tension = 0.;
     MapResult g{};
+    NewtonSettling settling;
+    const bool extrapolate = newton && policy.extrapolate_last_pass && c.constant_ks;
     out.converged = true;
+    out.last_pass_first_order = false;
     for (int pass = 1;; ++pass) {
         stretch_map(c, m, u, tension, out.tension_out_of_table, g);
         out.passes = pass;
@@ -317,6 +413,7 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
             }
             u = last_plain;
             anderson.reset();
+            settling.reset();
             accelerated = false;
             newton = false;
             continue;
@@ -336,14 +433,31 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
         previous = g.configuration;
         if (newton && g.legs_stretch) {
             const Vector2 residual(g.next[0] - u[0], g.next[1] - u[1]);
-            const Vector2 step =
-                pass == 1 ? stretch_newton_step(residual, g.stiffness, g.share1, g.share2,
-                                                p.bridle.leg1_stiffness, p.bridle.leg2_stiffness)
-                          : stretch_newton_step(residual, exact_jacobian(c, g));
-            u[0] += step.x();
-            u[1] += step.y();
+            if (pass == 1) {
+                const Vector2 step =
+                    stretch_newton_step(residual, g.stiffness, g.share1, g.share2,
+                                        p.bridle.leg1_stiffness, p.bridle.leg2_stiffness);
+                settling.stepped(g, legs_inverse(g.legs.leg1, g.legs.leg2, g.inv_sin_sig12), step);
+                u[0] += step.x();
+                u[1] += step.y();
+            } else {
+                const StretchPass sp = stretch_pass(g);
+                const StretchSensitivity d = sensitivity(c, g, sp);
+                const Vector2 step = stretch_newton_step(
+                    residual, stretch_map_jacobian(sp, d, c.inv_kh1, c.inv_kh2));
+                const bool last =
+                    extrapolate && settling.last_step(g, residual, step, policy.stretch_tolerance);
+                settling.stepped(g, d.e_inv, step);
+                u[0] += step.x();
+                u[1] += step.y();
+                if (last && first_order_pass(g, d, step)) {
+                    out.last_pass_first_order = true;
+                    break;
+                }
+            }
             anderson.reset();  // its secants are of the plain map's images only
         } else {
+            settling.reset();
             u.template head<N>() = anderson.next(u.template head<N>(), g.next.template head<N>());
         }
         accelerated = u.template head<N>() != g.next.template head<N>();

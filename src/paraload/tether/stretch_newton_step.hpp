@@ -8,9 +8,10 @@
 // the steps converge quadratically (the residual at the sample's peak:
 // 1.8 m, then 1.2e-2, 8e-7, 9e-16 m after the rank-one first step below).
 // From the unstretched bridle that is 3 passes at a light load and 4 near
-// the peak, where the rank-one Jacobian -K h q^T (the riser's length alone)
-// at every step with Anderson acceleration took 3 and 5 and the plain map
-// 4 and 6. Hand-written: a 2 x 2 closed form is the
+// the peak (2 and 3 with the last by its first-order update,
+// converged_bridle.cpp), where the rank-one Jacobian -K h q^T (the riser's
+// length alone) at every step with Anderson acceleration took 3 and 5 and
+// the plain map 4 and 6. Hand-written: a 2 x 2 closed form is the
 // point of the solve.
 #pragma once
 
@@ -68,41 +69,66 @@ inline CompliancePartials fixed_compliance_partials(const StretchPass& g, double
     return {2. * g.angles.sin_phi * g.angles.cos_phi * (inv_transverse - inv_longitudinal), 0., 0.};
 }
 
-// dG/du of the stretch map G(u) = T(u) h(u), h_i = q_i / KH_i, exactly:
-// stretching the legs by du moves the confluence point by dC = E^-T du
-// (E = [e1 e2], e_i . dC = du_i), which turns the ray to C, the legs and
-// the riser by dtheta_c = n_c . dC / |C|, dtheta_i = n_i . dC / r_i,
-// dtheta_w = -n_w . dC / LT (n: a unit vector turned a quarter left), so
-// that phi, sigma1 and sigma2 change by dtheta_w - dtheta_c, dtheta_c -
-// dtheta_1 and dtheta_2 - dtheta_c; then dq = E^-1 (dw - q1 de1 - q2 de2)
-// and dT = -K (w + T grad(1/K_phi)) . dC, `f` giving 1 / K_phi's
-// dependence on the angles.
-inline Eigen::Matrix2d stretch_map_jacobian(const StretchPass& g, const CompliancePartials& f,
-                                            double inv_kh1, double inv_kh2) {
-    using Eigen::Matrix2d;
-    using Eigen::Vector2d;
-    const auto perp = [](const Vector2d& v) { return Vector2d(-v.y(), v.x()); };
+// How a pass's geometry moves with the confluence point C: stretching the
+// legs by du moves C by dC = E^-T du (E = [e1 e2], e_i . dC = du_i), which
+// turns the ray to C, the legs and the riser by dtheta_c = n_c . dC / |C|,
+// dtheta_i = n_i . dC / r_i, dtheta_w = -n_w . dC / LT (n: a unit vector
+// turned a quarter left), so that phi, sigma1 and sigma2 change by
+// dtheta_w - dtheta_c, dtheta_c - dtheta_1 and dtheta_2 - dtheta_c; 1 /
+// K_phi by its partials `f` times those, and the tension by dT = -K (w + T
+// grad(1/K_phi)) . dC. The rows of the Jacobian below, and the last pass's
+// first-order update (converged_bridle.cpp).
+struct StretchSensitivity {
+    Eigen::Vector2d ray, leg1, leg2, pull;  // d(theta)/dC of the ray to C, leg i, the riser
+    Eigen::Vector2d compliance;             // d(1/K_phi)/dC
+    Eigen::Vector2d tension;                // dT/dC
+    Eigen::Matrix2d e_inv;                  // E^-1: dC = E^-T du
+};
+
+inline Eigen::Vector2d quarter_left(const Eigen::Vector2d& v) {
+    return {-v.y(), v.x()};
+}
+
+// E^-1 for the legs' unit vectors e1, e2 (E = [e1 e2], det E = sin(sigma1 + sigma2)).
+inline Eigen::Matrix2d legs_inverse(const Eigen::Vector2d& leg1, const Eigen::Vector2d& leg2,
+                                    double inv_sin_sig12) {
+    Eigen::Matrix2d e_inv;
+    e_inv << leg2.y(), -leg2.x(), -leg1.y(), leg1.x();
+    return e_inv * inv_sin_sig12;
+}
+
+inline StretchSensitivity stretch_sensitivity(const StretchPass& g, const CompliancePartials& f) {
+    StretchSensitivity d;
     const double inv_c = g.angles.inv_ray_length;
-    const Vector2d n1 = perp(g.leg1), n2 = perp(g.leg2), nw = perp(g.pull);
-    // d(angle)/dC as row vectors
-    const Vector2d d_ray = perp(g.confluence) * (inv_c * inv_c);
-    const Vector2d d_leg1 = n1 * g.inv_leg1_length;
-    const Vector2d d_leg2 = n2 * g.inv_leg2_length;
-    const Vector2d d_pull = nw * (-g.inv_riser_length);
-    const Vector2d d_compliance =
-        f.phi * (d_pull - d_ray) + f.sig1 * (d_ray - d_leg1) + f.sig2 * (d_leg2 - d_ray);
-    const Vector2d d_tension = -g.stiffness * (g.pull + g.tension * d_compliance);
-    Matrix2d e_inv;  // E^-1
-    e_inv << g.leg2.y(), -g.leg2.x(), -g.leg1.y(), g.leg1.x();
-    e_inv *= g.inv_sin_sig12;
-    const Matrix2d d_shares =
-        e_inv * (nw * d_pull.transpose() - g.share1 * n1 * d_leg1.transpose() -
-                 g.share2 * n2 * d_leg2.transpose());
-    const Vector2d q(g.share1, g.share2);
-    Matrix2d j = (q * d_tension.transpose() + g.tension * d_shares) * e_inv.transpose();
+    d.ray = quarter_left(g.confluence) * (inv_c * inv_c);
+    d.leg1 = quarter_left(g.leg1) * g.inv_leg1_length;
+    d.leg2 = quarter_left(g.leg2) * g.inv_leg2_length;
+    d.pull = quarter_left(g.pull) * (-g.inv_riser_length);
+    d.compliance = f.phi * (d.pull - d.ray) + f.sig1 * (d.ray - d.leg1) + f.sig2 * (d.leg2 - d.ray);
+    d.tension = -g.stiffness * (g.pull + g.tension * d.compliance);
+    d.e_inv = legs_inverse(g.leg1, g.leg2, g.inv_sin_sig12);
+    return d;
+}
+
+// dG/du of the stretch map G(u) = T(u) h(u), h_i = q_i / KH_i, exactly:
+// with the sensitivities above, dq = E^-1 (dw - q1 de1 - q2 de2), and dG =
+// (q dT + T dq) E^-T.
+inline Eigen::Matrix2d stretch_map_jacobian(const StretchPass& g, const StretchSensitivity& d,
+                                            double inv_kh1, double inv_kh2) {
+    const Eigen::Matrix2d d_shares =
+        d.e_inv * (quarter_left(g.pull) * d.pull.transpose() -
+                   g.share1 * quarter_left(g.leg1) * d.leg1.transpose() -
+                   g.share2 * quarter_left(g.leg2) * d.leg2.transpose());
+    const Eigen::Vector2d q(g.share1, g.share2);
+    Eigen::Matrix2d j = (q * d.tension.transpose() + g.tension * d_shares) * d.e_inv.transpose();
     j.row(0) *= inv_kh1;
     j.row(1) *= inv_kh2;
     return j;
+}
+
+inline Eigen::Matrix2d stretch_map_jacobian(const StretchPass& g, const CompliancePartials& f,
+                                            double inv_kh1, double inv_kh2) {
+    return stretch_map_jacobian(g, stretch_sensitivity(g, f), inv_kh1, inv_kh2);
 }
 
 // The Newton step for u = G(u): (I - dG/du) du = G(u) - u, by Cramer.

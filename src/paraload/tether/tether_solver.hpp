@@ -76,8 +76,15 @@ struct IterationPolicy {
     // (stretch_newton_step.hpp); off, the plain map with Anderson
     // acceleration (the tests compare).
     bool newton = true;
-    static IterationPolicy listing_1973() { return {Kind::listing_1973, .0083, 0., 10, false}; }
-    static IterationPolicy converged() { return {Kind::converged, 0., 1e-9, 40, true}; }
+    // With `newton`, a constant KS table: the last pass, once the Newton
+    // steps have settled, by its first-order update from the pass before
+    // instead of the map (converged_bridle.cpp, NewtonSettling); off, every
+    // pass by the map (the tests compare).
+    bool extrapolate_last_pass = true;
+    static IterationPolicy listing_1973() {
+        return {Kind::listing_1973, .0083, 0., 10, false, false};
+    }
+    static IterationPolicy converged() { return {Kind::converged, 0., 1e-9, 40, true, true}; }
 };
 
 struct TetherSolution {
@@ -90,7 +97,10 @@ struct TetherSolution {
     double unstretched_length = 0;    // LT0
     double sector1 = 0, sector2 = 0;  // PHI1, PHI2
     BridleConfiguration configuration = BridleConfiguration::both_legs;
-    int passes = 0;
+    int passes = 0;  // evaluations of the map (converged) or SUBR's passes
+    // Converged: the last pass was the first-order update from the one
+    // before (IterationPolicy::extrapolate_last_pass), not counted in `passes`.
+    bool last_pass_first_order = false;
     bool converged = true;
     // Converged solve only: the riser pulls toward the body's side of the
     // attach points, where both legs would be taut on the other side of
@@ -104,7 +114,9 @@ struct TetherSolution {
     // cosines of `pull`. PHI's rate PHID is formed. pull_off_angle() and
     // sector_limit1/2() read PHI and the limits either way.
     bool angles_pending = false;
-    PullAngles pull{};  // the last pass's (pending)
+    // The last pass's (pending); after a first-order last pass its
+    // sin_sig12 and inv_ray_length are not formed (NaN).
+    PullAngles pull{};
 };
 
 // Solves the riser at state `s`. `memory` is read and updated (lagged) or
