@@ -83,6 +83,7 @@ struct Bridle {
     double attach2_lateral = 0;  // B2BAR [m]
     double leg1_stiffness = 0;   // KH1   [N/m]
     double leg2_stiffness = 0;   // KH2   [N/m]
+    friend bool operator==(const Bridle&, const Bridle&) = default;
 };
 
 // Two equivalent suspension lines of the decelerator (section III-3, Figure 9).

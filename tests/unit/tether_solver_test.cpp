@@ -4,6 +4,8 @@
 #include "paraload/tether/tether_solver.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -351,6 +353,74 @@ TEST(TetherSolver, ConvergedNonConvergenceCountsBothAttempts) {
     EXPECT_TRUE(ok.converged);
     EXPECT_EQ(ok.passes, 2);
     EXPECT_TRUE(ok.last_pass_first_order);
+}
+
+// The converged solve writes its solution in place without clearing it
+// first (converged_bridle.cpp): every member must be set at every call.
+// Solved into two solutions filled beforehand with different bytes (0x00:
+// zeros and false; 0x01: 7.7e-304 and true), the two must agree member by
+// member, for a taut riser (the sample, both legs taut), a leg slack and a
+// slack riser, with and without Newton's steps.
+bool same_bits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+template <class T>
+bool same_doubles(const T& a, const T& b) {
+    static_assert(sizeof(T) % sizeof(double) == 0);
+    return std::memcmp(&a, &b, sizeof(T)) == 0;  // all doubles: no padding
+}
+
+void expect_same_solution(const TetherSolution& a, const TetherSolution& b) {
+    // A member added to TetherSolution changes its size: add it here too.
+    static_assert(sizeof(TetherSolution) == 296, "compare the new member below");
+    EXPECT_TRUE(same_doubles(a.riser, b.riser));
+    EXPECT_TRUE(same_doubles(a.ends, b.ends));
+    EXPECT_TRUE(same_bits(a.tension, b.tension));
+    EXPECT_TRUE(same_bits(a.damping_force, b.damping_force));
+    EXPECT_TRUE(same_bits(a.stiffness, b.stiffness));
+    EXPECT_TRUE(same_bits(a.line_stiffness, b.line_stiffness));
+    EXPECT_TRUE(same_bits(a.unstretched_length, b.unstretched_length));
+    EXPECT_TRUE(same_bits(a.sector1, b.sector1));
+    EXPECT_TRUE(same_bits(a.sector2, b.sector2));
+    EXPECT_EQ(a.configuration, b.configuration);
+    EXPECT_EQ(a.passes, b.passes);
+    EXPECT_EQ(a.last_pass_first_order, b.last_pass_first_order);
+    EXPECT_EQ(a.converged, b.converged);
+    EXPECT_EQ(a.behind_bridle, b.behind_bridle);
+    EXPECT_EQ(a.tension_out_of_table, b.tension_out_of_table);
+    EXPECT_EQ(a.angles_pending, b.angles_pending);
+    EXPECT_TRUE(same_doubles(a.pull, b.pull));
+}
+
+TEST(TetherSolver, ConvergedSolveWritesEveryMember) {
+    const Model manual = sample_manual();
+    const Hand h = hand_tether();
+    struct Setting {
+        const TetherParams* p;
+        State s;
+        Attitudes att;
+        TetherMemory m;
+    };
+    const State sample = initial_state(manual);
+    const std::vector<Setting> settings = {
+        {&manual.tether, sample, attitudes_of(sample), manual.reference},
+        {&h.p, pulled(h, h.g.SIG2 + 0.1, kLTR + 0.05), kLevel, h.reference},  // leg 1 slack
+        {&h.p, pulled(h, 0.0, kLTR - 0.5), kLevel, h.reference},              // riser slack
+    };
+    IterationPolicy plain = IterationPolicy::converged();
+    plain.newton = false;
+    for (const Setting& c : settings) {
+        for (const IterationPolicy& policy : {IterationPolicy::converged(), plain}) {
+            TetherSolution zeros, ones;
+            std::memset(static_cast<void*>(&zeros), 0x00, sizeof zeros);
+            std::memset(static_cast<void*>(&ones), 0x01, sizeof ones);
+            TetherMemory a = c.m, b = c.m;
+            solve_tether(*c.p, c.s, c.att, a, policy, nullptr, zeros);
+            solve_tether(*c.p, c.s, c.att, b, policy, nullptr, ones);
+            expect_same_solution(zeros, ones);
+        }
+    }
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
     // before it in the listing and so sees the previous call's APBAR.
     // (With the listing's SUSPEN, `s` aliases the state being moved.)
     const double apbar_before = call.memory->ends.APBAR;
-    out.tether = solve_tether(m.tether, s, att, *call.memory, call.policy, call.movable);
+    solve_tether(m.tether, s, att, *call.memory, call.policy, call.movable, out.tether);
     const TetherSolution& w = out.tether;
     if (w.tension_out_of_table) out.out_of_range |= kTensionTable;
 

@@ -57,6 +57,7 @@ Model build_model(const Case& c, const ModelOptions& options) {
     t.elastic_suspension = options.elastic_suspension_lines;
     t.listing_angles = options.legacy_constants;
     t.k = m.k;
+    t.unstretched = unstretched_bridle(b);
     m.reference = initial_tether_memory(t, m.bridle, m.suspension, m.kspkb);
     m.forebody_tables_share_grid = tables_share_grid(m.input.forebody.aero);
     m.decelerator_tables_share_grid = tables_share_grid(m.input.decelerator.aero);

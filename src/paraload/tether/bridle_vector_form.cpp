@@ -27,6 +27,7 @@ BridleLegs bridle_legs(const BridleFrame& f, double r1, double r2) {
     if (!(h2 >= 0.)) {
         const double nan = std::numeric_limits<double>::quiet_NaN();
         g.confluence = g.leg1 = g.leg2 = Vector2(nan, nan);
+        g.inv_leg1_length = g.inv_leg2_length = nan;
         return g;
     }
     g.confluence = f.attach1 + along * f.axis + std::sqrt(h2) * f.left;
@@ -41,9 +42,20 @@ BridleLegs bridle_legs(const Bridle& b, double r1, double r2) {
     return bridle_legs(bridle_frame(b), r1, r2);
 }
 
+UnstretchedBridle unstretched_bridle(const Bridle& b) {
+    UnstretchedBridle u{b, bridle_frame(b), {}, 0.};
+    u.legs = bridle_legs(u.frame, b.leg1_length, b.leg2_length);
+    u.inv_ray_length = 1. / u.legs.confluence.norm();
+    return u;
+}
+
 PullAngles pull_angles(const BridleLegs& g, const Vector2& w) {
+    return pull_angles(g, w, 1. / g.confluence.norm());
+}
+
+PullAngles pull_angles(const BridleLegs& g, const Vector2& w, double inv_ray_length) {
     PullAngles a;
-    a.inv_ray_length = 1. / g.confluence.norm();
+    a.inv_ray_length = inv_ray_length;
     const Vector2 c = g.confluence * a.inv_ray_length;
     a.sin_phi = cross(c, w);
     a.cos_phi = c.dot(w);

@@ -58,6 +58,19 @@ struct PullAngles {
     double inv_ray_length;      // 1 / |confluence point|
 };
 PullAngles pull_angles(const BridleLegs& g, const Vector2& pull);
+// The same with 1 / |confluence point| given.
+PullAngles pull_angles(const BridleLegs& g, const Vector2& pull, double inv_ray_length);
+
+// The bridle unstretched, where every converged solve starts (u = 0): its
+// frame, legs and 1 / |C|, formed once by build_model() and used by the
+// solve only while `bridle` is still the one they were formed from.
+struct UnstretchedBridle {
+    Bridle bridle;
+    BridleFrame frame;
+    BridleLegs legs;
+    double inv_ray_length;
+};
+UnstretchedBridle unstretched_bridle(const Bridle& b);
 
 // The bridle's compliances 1 / KBT and 1 / KBL (eqs. 119-120).
 struct BridleCompliance {

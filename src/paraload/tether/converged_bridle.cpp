@@ -79,6 +79,7 @@ struct SolveContext {
     const TetherParams& p;
     const State& s;
     const Attitudes& att;
+    const UnstretchedBridle* start;  // the unstretched bridle, if build_model()'s is current
     BridleFrame frame;
     DeceleratorEnd end;  // fixed with rigid suspension lines
     Vector2 end_in_forebody_axes;
@@ -147,7 +148,14 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     out.legs_stretch = false;
     out.share1 = out.share2 = 0.;
     const double r1 = b.leg1_length + u[0], r2 = b.leg2_length + u[1];
-    out.legs = bridle_legs(c.frame, r1, r2);
+    // The first pass starts from the unstretched bridle, the same for every
+    // solve: its legs (a square root and two divisions) and 1 / |C| (one
+    // more of each) are formed once, by build_model().
+    const bool unstretched = c.start != nullptr && u[0] == 0. && u[1] == 0.;
+    if (unstretched)
+        out.legs = c.start->legs;
+    else
+        out.legs = bridle_legs(c.frame, r1, r2);
     if (p.elastic_suspension) {
         m.suspension =
             suspension_geometry(sl.line1_length + u[2], sl.line2_length + u[3], sl.skirt_span, p.k);
@@ -172,7 +180,9 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
     out.length = riser.norm();
     out.inv_length = 1. / out.length;
     const Vector2 pull = out.pull_direction = riser * out.inv_length;
-    const PullAngles& pa = out.pull = pull_angles(out.legs, pull);
+    const PullAngles& pa = out.pull = unstretched
+                                          ? pull_angles(out.legs, pull, c.start->inv_ray_length)
+                                          : pull_angles(out.legs, pull);
     const BridleChoice bc = choose_configuration(b, r1, r2, out.legs, pa, riser_end);
     out.configuration = bc.configuration;
     out.behind_bridle = bc.behind_bridle;
@@ -186,11 +196,11 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
                          : fixed_compliance_ratio(out.legs, riser, c.unstretched_compliance);
     }
     out.bridle_compliance = compliance.numerator / compliance.denominator;
-    double unstretched = p.riser_length;
+    double unstretched_length = p.riser_length;
     if (!both) {
         const bool one = out.configuration == BridleConfiguration::at_attach_point1;
         out.length = (riser_end - (one ? c.frame.attach1 : c.frame.attach2)).norm();
-        unstretched = p.riser_length + (one ? b.leg1_length : b.leg2_length);
+        unstretched_length = p.riser_length + (one ? b.leg1_length : b.leg2_length);
     }
     if (both && c.constant_ks) {
         // K = 1 / (1 / (2 KS) + 1 / K_phi), eqs. 136 and 139: the riser's
@@ -198,12 +208,14 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         out.ks = p.line_stiffness.y.front();
         out.stiffness =
             compliance.denominator / (c.inv_two_ks * compliance.denominator + compliance.numerator);
-        out.tension = out.length < unstretched ? 0. : out.stiffness * (out.length - unstretched);
+        out.tension = out.length < unstretched_length
+                          ? 0.
+                          : out.stiffness * (out.length - unstretched_length);
         out_of_table = out_of_table || outside_table(p.line_stiffness, out.tension);
     } else {
         out.tension = consistent_tension(p, out.configuration, pull_off_stiffness_of(p, out),
-                                         out.length, unstretched, tension_guess, c.constant_ks,
-                                         out.ks, out.stiffness, out_of_table);
+                                         out.length, unstretched_length, tension_guess,
+                                         c.constant_ks, out.ks, out.stiffness, out_of_table);
     }
     if (both && !p.rigid_legs) {
         // Eqs. 115-118: each leg's tension per unit riser tension, and its stretch.
@@ -212,8 +224,8 @@ void stretch_map(const SolveContext& c, TetherMemory& m, const Stretch& u, doubl
         out.next[0] = out.tension * out.share1 * c.inv_kh1;
         out.next[1] = out.tension * out.share2 * c.inv_kh2;
         out.legs_stretch = out.tension > 0.;
-        out.inv_sin_sig12 = inv_sin_sig12;
     }
+    out.inv_sin_sig12 = inv_sin_sig12;
     if (p.elastic_suspension) {
         RiserKinematics r = earth_riser(c, out);
         riser_angles(r, c.s, m.ends, p.k, p.listing_angles);  // mu for the lines (LAM unused)
@@ -393,7 +405,7 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
     bool accelerated = false;
     Stretch u = Stretch::Zero();
     double tension = 0.;
-    MapResult g{};
+    MapResult g;  // every member written by each stretch_map() (not zeroed first: a rep stos)
     NewtonSettling settling;
     const bool extrapolate = newton && policy.extrapolate_last_pass && c.constant_ks;
     out.converged = true;
@@ -468,16 +480,23 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
 
 // N = 2 unknowns (the legs) with rigid suspension lines, 4 with elastic.
 template <int N>
-TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
-                     const IterationPolicy& policy) {
-    TetherSolution out;
+void solve(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
+           const IterationPolicy& policy, TetherSolution& out) {
+    // Every member of `out` is written below, not zeroed first (a rep stos
+    // of its ~400 bytes at every evaluation); the flags the iteration only
+    // raises start lowered. TetherSolver.ConvergedSolveWritesEveryMember.
+    out.tension_out_of_table = false;
+    out.angles_pending = false;
     const DeceleratorEnd end = decelerator_end(s, att, m.ends);
     const bool constant_ks = is_constant(p.line_stiffness);
+    const UnstretchedBridle* start =
+        p.unstretched && p.unstretched->bridle == p.bridle ? &*p.unstretched : nullptr;
     const SolveContext c{
         p,
         s,
         att,
-        bridle_frame(p.bridle),
+        start,
+        start ? start->frame : bridle_frame(p.bridle),
         end,
         in_forebody_axes(end, att),
         constant_ks,
@@ -521,10 +540,9 @@ TetherSolution solve(const TetherParams& p, const State& s, const Attitudes& att
         const double nan = std::numeric_limits<double>::quiet_NaN();
         out.riser.CHI = out.riser.MU = out.riser.PHI = out.ends.LAM = nan;
         out.sector1 = out.sector2 = nan;
-        out.pull = g.pull;
         out.angles_pending = true;
     }
-    return out;
+    out.pull = g.pull;
 }
 
 }  // namespace
@@ -554,9 +572,12 @@ double sector_limit2(const TetherSolution& w) {
     return w.angles_pending ? std::atan2(w.pull.sin_sig2, w.pull.cos_sig2) : w.sector2;
 }
 
-TetherSolution solve_converged_bridle(const TetherParams& p, const State& s, const Attitudes& att,
-                                      TetherMemory& m, const IterationPolicy& policy) {
-    return p.elastic_suspension ? solve<4>(p, s, att, m, policy) : solve<2>(p, s, att, m, policy);
+void solve_converged_bridle(const TetherParams& p, const State& s, const Attitudes& att,
+                            TetherMemory& m, const IterationPolicy& policy, TetherSolution& out) {
+    if (p.elastic_suspension)
+        solve<4>(p, s, att, m, policy, out);
+    else
+        solve<2>(p, s, att, m, policy, out);
 }
 
 }  // namespace paraload

@@ -7,7 +7,10 @@
 
 namespace paraload {
 
-TetherSolution solve_converged_bridle(const TetherParams& p, const State& s, const Attitudes& att,
-                                      TetherMemory& memory, const IterationPolicy& policy);
+// Into `out` (every member set), which the right-hand side keeps in its
+// Evaluation: no copy of the solution.
+void solve_converged_bridle(const TetherParams& p, const State& s, const Attitudes& att,
+                            TetherMemory& memory, const IterationPolicy& policy,
+                            TetherSolution& out);
 
 }  // namespace paraload

@@ -132,12 +132,20 @@ TetherSolution solve_listing(const TetherParams& p, const State& s_in, const Att
 
 }  // namespace
 
+void solve_tether(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
+                  const IterationPolicy& policy, BodyState* decelerator, TetherSolution& out) {
+    if (policy.kind == IterationPolicy::Kind::converged)
+        solve_converged_bridle(p, s, att, m, policy, out);
+    else
+        out = solve_listing(p, s, att, m, policy, decelerator);
+}
+
 TetherSolution solve_tether(const TetherParams& p, const State& s, const Attitudes& att,
                             TetherMemory& m, const IterationPolicy& policy,
                             BodyState* decelerator) {
-    if (policy.kind == IterationPolicy::Kind::converged)
-        return solve_converged_bridle(p, s, att, m, policy);
-    return solve_listing(p, s, att, m, policy, decelerator);
+    TetherSolution out;
+    solve_tether(p, s, att, m, policy, decelerator, out);
+    return out;
 }
 
 }  // namespace paraload

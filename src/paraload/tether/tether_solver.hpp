@@ -15,6 +15,8 @@
 //    function of the state alone.
 #pragma once
 
+#include <optional>
+
 #include "paraload/case.hpp"
 #include "paraload/dynamics/state.hpp"
 #include "paraload/math/constants.hpp"
@@ -38,6 +40,9 @@ struct TetherParams {
     bool elastic_suspension = false;
     bool listing_angles = true;
     AngleConstants k = AngleConstants::exact();
+    // Formed by build_model() for the converged solve's first pass; formed
+    // by the solve itself when absent or no longer `bridle`'s.
+    std::optional<UnstretchedBridle> unstretched;
 };
 
 // SUBR's variables that survive from one call to the next.
@@ -114,6 +119,8 @@ struct TetherSolution {
     // cosines of `pull`. PHI's rate PHID is formed. pull_off_angle() and
     // sector_limit1/2() read PHI and the limits either way.
     bool angles_pending = false;
+    // (The converged solve writes every member in place: a member added here
+    // must be set there, TetherSolver.ConvergedSolveWritesEveryMember.)
     // The last pass's (pending); after a first-order last pass its
     // sin_sig12 and inv_ray_length are not formed (NaN).
     PullAngles pull{};
@@ -128,6 +135,9 @@ struct TetherSolution {
 TetherSolution solve_tether(const TetherParams& p, const State& s, const Attitudes& att,
                             TetherMemory& memory, const IterationPolicy& policy,
                             BodyState* decelerator);
+// The same into `out` (the right-hand side's Evaluation keeps it: no copy).
+void solve_tether(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& memory,
+                  const IterationPolicy& policy, BodyState* decelerator, TetherSolution& out);
 
 // Forms the angles a converged solution leaves pending (see
 // TetherSolution::angles_pending) for the state `s` it was solved at,
