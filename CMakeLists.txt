@@ -32,6 +32,24 @@ if(PARALOAD_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
+# Link-time optimisation (GCC, Release, not under the sanitizers): the
+# right-hand side's parts call each other across files (the bridle's passes
+# in converged_bridle.cpp and bridle_vector_form.cpp, the equations of motion
+# and the tables), and inlined they are scheduled together: -7 % a right-
+# hand side (docs/numerics.md, "Speed"). With -ffp-contract=off the
+# arithmetic is the same: every listing, CSV and summary is byte-identical.
+option(PARALOAD_LTO "Link-time optimisation of Release builds (GCC)" ON)
+if(PARALOAD_LTO AND NOT PARALOAD_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release"
+   AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT PARALOAD_IPO_SUPPORTED OUTPUT PARALOAD_IPO_MESSAGE LANGUAGES CXX)
+  if(PARALOAD_IPO_SUPPORTED)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "paraload: no link-time optimisation: ${PARALOAD_IPO_MESSAGE}")
+  endif()
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)

@@ -41,7 +41,10 @@ std::vector<std::string_view> split(std::string_view path) {
 
 std::string join(const std::vector<std::string_view>& parts, std::size_t n) {
     std::string s;
-    for (std::size_t i = 0; i < n; ++i) s += (i ? "." : "") + std::string(parts[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i) s += '.';
+        s += parts[i];
+    }
     return s;
 }
 
