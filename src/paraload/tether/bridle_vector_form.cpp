@@ -13,7 +13,7 @@ BridleFrame bridle_frame(const Bridle& b) {
     f.span = span.norm();
     f.inv_two_span = 1. / (2. * f.span);
     f.axis = span / f.span;
-    f.left = Vector2(-f.axis.y(), f.axis.x());
+    f.left = quarter_left(f.axis);
     return f;
 }
 

@@ -22,6 +22,11 @@ inline double cross(const Vector2& a, const Vector2& b) {
     return a.x() * b.y() - a.y() * b.x();
 }
 
+// `v` turned a quarter to the left.
+inline Vector2 quarter_left(const Vector2& v) {
+    return {-v.y(), v.x()};
+}
+
 struct BridleLegs {
     Vector2 confluence;  // (A0BAR, B0BAR), eqs. 113-114
     Vector2 leg1;        // unit vector from attach point 1 to the confluence point

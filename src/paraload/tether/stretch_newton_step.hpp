@@ -85,10 +85,6 @@ struct StretchSensitivity {
     Eigen::Matrix2d e_inv;                  // E^-1: dC = E^-T du
 };
 
-inline Eigen::Vector2d quarter_left(const Eigen::Vector2d& v) {
-    return {-v.y(), v.x()};
-}
-
 // E^-1 for the legs' unit vectors e1, e2 (E = [e1 e2], det E = sin(sigma1 + sigma2)).
 inline Eigen::Matrix2d legs_inverse(const Eigen::Vector2d& leg1, const Eigen::Vector2d& leg2,
                                     double inv_sin_sig12) {
