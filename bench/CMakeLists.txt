@@ -25,13 +25,24 @@ target_link_libraries(rhs_profile PRIVATE paraload_core)
 target_compile_definitions(rhs_profile PRIVATE
   PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
 
+# The floor of the command's start: linked as paraload is, reading the deck
+# and writing the listing's bytes, computing nothing.
+add_executable(startup_floor startup_floor.cpp)
+if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_SANITIZE)
+  target_link_options(startup_floor PRIVATE -static-libstdc++ -static-libgcc)
+endif()
+if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
+  target_link_options(startup_floor PRIVATE -no-pie -Wl,--gc-sections)
+endif()
+
 # The whole command, start-up included (a spawned process per iteration).
 add_executable(command_bench command_bench.cpp)
 target_link_libraries(command_bench PRIVATE paraload_core benchmark::benchmark)
 target_compile_definitions(command_bench PRIVATE
   PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>"
+  PARALOAD_FLOOR_EXECUTABLE="$<TARGET_FILE:startup_floor>"
   PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
-add_dependencies(command_bench paraload)
+add_dependencies(command_bench paraload startup_floor)
 
 # The Rosenbrock-W integrator (ros34pw2) against dopri5 and RK4: the sample
 # and the full descent, with their accuracy (docs/numerics.md).

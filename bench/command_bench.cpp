@@ -1,8 +1,10 @@
 // The whole `paraload run` command on the sample, start-up included: the
 // process is spawned, runs and is waited for, its outputs going to
-// /dev/null. Beside it the cost of spawning /bin/true and `paraload
-// --version`, the floor any command has on this machine, so that what the
-// run itself adds can be read off (docs/numerics.md, "Start-up").
+// /dev/null. Beside it the cost of spawning /bin/true, of startup_floor.cpp
+// (the deck read and the listing's bytes written, nothing computed) and of
+// `paraload --version`: the floors any such command has on this machine, so
+// that what the run itself adds can be read off (docs/numerics.md,
+// "Start-up").
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
@@ -54,10 +56,44 @@ void spawn_benchmark(benchmark::State& state, const std::vector<std::string>& ar
 }
 
 const std::string kParaload = PARALOAD_EXECUTABLE;
+const std::string kFloor = PARALOAD_FLOOR_EXECUTABLE;
 const std::string kDeck = PARALOAD_SAMPLE_DECK;
+
+// Counts what is written to it.
+class CountingBuffer : public std::streambuf {
+  public:
+    std::streamsize count = 0;
+
+  protected:
+    int overflow(int c) override {
+        ++count;
+        return c;
+    }
+    std::streamsize xsputn(const char*, std::streamsize n) override {
+        count += n;
+        return n;
+    }
+};
+
+// The bytes of the sample's 1973 listing, as `paraload run` writes them.
+std::streamsize sample_listing_bytes() {
+    const paraload::Case c = paraload::read_deck_file(kDeck).runs.at(0);
+    const paraload::Model m = paraload::build_model(c, paraload::ModelOptions::listing_1973());
+    CountingBuffer counter;
+    std::ostream out(&counter);
+    paraload::write_listing(out, c, paraload::run_case(m, 1));
+    return counter.count;
+}
 
 void BM_SpawnTrue(benchmark::State& state) {
     spawn_benchmark(state, {"/bin/true"});
+}
+// startup_floor.cpp: the deck read and the listing's bytes written by a
+// program linked as paraload is, with no computation.
+void BM_StartupFloor(benchmark::State& state) {
+    static const std::string bytes = std::to_string(sample_listing_bytes());
+    state.counters["bytes"] = static_cast<double>(std::stol(bytes));
+    spawn_benchmark(state, {kFloor, kDeck, bytes});
 }
 void BM_ParaloadVersion(benchmark::State& state) {
     spawn_benchmark(state, {kParaload, "--version"});
@@ -107,6 +143,7 @@ BENCHMARK(BM_ReadSampleDeck)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteSampleListing)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteSampleCsv)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SpawnTrue)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StartupFloor)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParaloadVersion)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParaloadRunSample1973)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ParaloadRunSampleManual)->UseRealTime()->Unit(benchmark::kMillisecond);
