@@ -257,9 +257,12 @@ std::vector<InputProblem> validate_case(const Case& c) {
     const auto& br = c.bridle;
     const bool lh1_ok = k.positive("LH1", br.leg1_length);
     const bool lh2_ok = k.positive("LH2", br.leg2_length);
-    const bool pts_ok = k.finite("A1BAR", br.attach1_axial) & k.finite("A2BAR", br.attach2_axial) &
-                        k.finite("B1BAR", br.attach1_lateral) &
-                        k.finite("B2BAR", br.attach2_lateral);
+    // Each coordinate checked on its own, so that every bad one is reported.
+    const bool a1_ok = k.finite("A1BAR", br.attach1_axial);
+    const bool a2_ok = k.finite("A2BAR", br.attach2_axial);
+    const bool b1_ok = k.finite("B1BAR", br.attach1_lateral);
+    const bool b2_ok = k.finite("B2BAR", br.attach2_lateral);
+    const bool pts_ok = a1_ok && a2_ok && b1_ok && b2_ok;
     if (pts_ok) {
         const double a1 = br.attach1_axial, b1 = br.attach1_lateral;
         const double a2 = br.attach2_axial, b2 = br.attach2_lateral;

@@ -653,7 +653,9 @@ class RunReader {
 
     void read_gust(Table1D& g) {
         // No gust table: still air (one point, 0 m/s).
-        const bool given = present("gust.time") | present("gust.velocity");
+        const bool time_given = present("gust.time");
+        const bool velocity_given = present("gust.velocity");
+        const bool given = time_given || velocity_given;
         g.x = series("gust.time", given);
         g.y = series("gust.velocity", given);
         if (!given) {
