@@ -140,9 +140,12 @@ inline Eigen::Vector2d stretch_newton_step(const Eigen::Vector2d& residual,
 // Jacobian -K h q^T (the tension's dependence on the stretch through LT
 // alone), by Sherman-Morrison: the step r - K h (q . r) / (1 + K q . h),
 // i.e. the linearised solution T_lin = K (LT - LT0) / (1 + K sum q_i^2/KH_i).
-// It needs no Jacobian and lands nearer the fixed point there than the
-// exact step does (the residual at the sample's peak 1.2e-2 m against
-// 3.8e-3 after it, but the second step then converges as fast).
+// It needs no Jacobian. The exact step lands nearer the fixed point (at
+// the sample's peak the residual after it is 3.8e-3 m against 1.2e-2), but
+// the passes that follow are as many, so the cheaper step is kept
+// (docs/numerics.md, "Speed"). It is the fixed point's exact first-order
+// term in the riser's reach beyond its length: a start tabulated per model
+// would have to hold the higher orders to gain a pass (the same section).
 inline Eigen::Vector2d stretch_newton_step(const Eigen::Vector2d& residual, double stiffness,
                                            double share1, double share2, double leg1_stiffness,
                                            double leg2_stiffness) {
