@@ -83,9 +83,6 @@ target_link_libraries(paraload PRIVATE paraload_core CLI11::CLI11)
 # static libm computes pow and atan2 with other code paths, and the printed
 # values would then differ in the last digit from every other build.
 option(PARALOAD_STATIC_RUNTIME "Link libstdc++ and libgcc into the paraload command" ON)
-if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_SANITIZE)
-  target_link_options(paraload PRIVATE -static-libstdc++ -static-libgcc)
-endif()
 # Most of what the start costs beyond spawning any process is page faults,
 # about 15 us each on a virtual machine (docs/numerics.md, "Start-up"). A
 # position-dependent executable (no ASLR for its own image) has no
@@ -95,11 +92,21 @@ endif()
 # numbers are unchanged: -ffunction-sections and -fdata-sections only give
 # each function and object its own section for the linker to drop.
 option(PARALOAD_FAST_START "Link the paraload command non-PIE, without unreachable sections" ON)
+# The two above for a command: paraload, and bench/startup_floor, which
+# measures the start of a program linked as paraload is.
+function(paraload_command_link target)
+  if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_SANITIZE)
+    target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
+  if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
+    target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections)
+    target_link_options(${target} PRIVATE -no-pie -Wl,--gc-sections)
+  endif()
+endfunction()
 if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
   target_compile_options(paraload_core PRIVATE -ffunction-sections -fdata-sections)
-  target_compile_options(paraload PRIVATE -ffunction-sections -fdata-sections)
-  target_link_options(paraload PRIVATE -no-pie -Wl,--gc-sections)
 endif()
+paraload_command_link(paraload)
 
 enable_testing()
 add_subdirectory(tests)

@@ -28,12 +28,7 @@ target_compile_definitions(rhs_profile PRIVATE
 # The floor of the command's start: linked as paraload is, reading the deck
 # and writing the listing's bytes, computing nothing.
 add_executable(startup_floor startup_floor.cpp)
-if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_SANITIZE)
-  target_link_options(startup_floor PRIVATE -static-libstdc++ -static-libgcc)
-endif()
-if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
-  target_link_options(startup_floor PRIVATE -no-pie -Wl,--gc-sections)
-endif()
+paraload_command_link(startup_floor)
 
 # The whole command, start-up included (a spawned process per iteration).
 add_executable(command_bench command_bench.cpp)

@@ -59,8 +59,8 @@ const std::string kParaload = PARALOAD_EXECUTABLE;
 const std::string kFloor = PARALOAD_FLOOR_EXECUTABLE;
 const std::string kDeck = PARALOAD_SAMPLE_DECK;
 
-// Counts what is written to it.
-class CountingBuffer : public std::streambuf {
+// A stream buffer that discards what is written to it and counts the bytes.
+class NullBuffer : public std::streambuf {
   public:
     std::streamsize count = 0;
 
@@ -79,7 +79,7 @@ class CountingBuffer : public std::streambuf {
 std::streamsize sample_listing_bytes() {
     const paraload::Case c = paraload::read_deck_file(kDeck).runs.at(0);
     const paraload::Model m = paraload::build_model(c, paraload::ModelOptions::listing_1973());
-    CountingBuffer counter;
+    NullBuffer counter;
     std::ostream out(&counter);
     paraload::write_listing(out, c, paraload::run_case(m, 1));
     return counter.count;
@@ -112,13 +112,7 @@ void BM_ParaloadRunSampleAllOutputs(benchmark::State& state) {
 }
 
 // The parts of the command in-process (warm): reading the deck, the run,
-// writing its listing and its CSV to a stream that discards them.
-class NullBuffer : public std::streambuf {
-  protected:
-    int overflow(int c) override { return c; }
-    std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
-};
-
+// writing its listing and its CSV to a stream that discards them (NullBuffer).
 void BM_ReadSampleDeck(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(paraload::read_deck_file(kDeck));
 }

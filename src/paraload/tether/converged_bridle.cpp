@@ -279,9 +279,9 @@ void turn(double& sin_a, double& cos_a, double by) {
 // sines and cosines of phi, sigma1 and sigma2; the tension and the riser
 // then follow from the confluence point as after any pass. The members no
 // later step reads (the pass's own tension, K, shares, riser, next stretch,
-// sin(sigma1 + sigma2), 1 / |C|) are NaN. False,
-// and `g` unchanged, if the update leaves the two-leg configuration or
-// slackens the riser: the full pass decides those.
+// sin(sigma1 + sigma2), 1 / |C|) are NaN. False, and `g` unchanged, if
+// the update leaves the two-leg configuration or slackens the riser: the
+// full pass decides those.
 bool first_order_pass(MapResult& g, const StretchSensitivity& d, const Vector2& du) {
     const Vector2 dc = d.e_inv.transpose() * du;
     const double turn_ray = d.ray.dot(dc), turn1 = d.leg1.dot(dc), turn2 = d.leg2.dot(dc),
