@@ -15,6 +15,8 @@
 //   stability holds (docs/numerics.md, "ros34pw2").
 #pragma once
 
+#include <atomic>
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +42,13 @@ struct IntegratorSettings {
     double initial_step = 0.;   // [s]; 0: Hairer's starting-step estimate
     double min_step = 1e-12;    // [s]; a smaller step stops the run (step-size underflow)
     long max_steps = 50000000;  // accepted + rejected; more stops the run
+    // Run limits shared by every integrator. `stop_request`, when set (by a
+    // signal handler, or a caller on another thread), ends the run at its
+    // next step with EndReason::interrupted. `max_evaluations` bounds the
+    // right-hand-side evaluations (0: the documented default budget); past it
+    // the run stops as a numerical failure naming the time and the cause.
+    const std::atomic<bool>* stop_request = nullptr;
+    long max_evaluations = 0;
     // Events (riser slack/taut, bridle configuration, reaction control,
     // ground) are bracketed on the dense output to this width [s].
     double event_time_tolerance = 1e-9;

@@ -18,12 +18,17 @@ struct Diagnostic {
     int blocks_before = 0;  // printed blocks that precede it (for the listing)
     std::string code;       // short stable id, e.g. "bridle-not-converged"
     std::string message;    // one line, names the quantities involved
+    // The results after this warning cannot be trusted (RK4 past its
+    // stability limit under `warn`, a state grown beyond physical bounds):
+    // the command reports it on standard error and exits with its own status.
+    bool unreliable = false;
 };
 
 enum class EndReason {
     end_time,      // T > TTT
     end_altitude,  // Z < HHH
     numerical_failure,
+    interrupted,  // IntegratorSettings::stop_request was set (a signal)
 };
 
 struct RunResult {

@@ -183,6 +183,8 @@ std::string_view end_reason_name(EndReason reason) {
             return "end_altitude";
         case EndReason::numerical_failure:
             return "numerical_failure";
+        case EndReason::interrupted:
+            return "interrupted";
     }
     return "unknown";
 }

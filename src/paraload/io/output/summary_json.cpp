@@ -107,6 +107,8 @@ const char* end_text(EndReason r) {
             return "altitude (Z < HHH)";
         case EndReason::numerical_failure:
             return "numerical failure";
+        case EndReason::interrupted:
+            return "interruption (signal)";
     }
     return "?";
 }
