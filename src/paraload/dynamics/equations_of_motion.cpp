@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "paraload/atmosphere/gravity.hpp"
+#include "paraload/dynamics/body_coupling.hpp"
 #include "paraload/math/constants.hpp"
 #include "paraload/wind/gust.hpp"
 
@@ -12,21 +13,6 @@ namespace {
 AtmosphereSample air_at(const Model& m, double z) {
     return m.options.single_precision_atmosphere ? densm_single_precision(z)
                                                  : standard_atmosphere_1962(z);
-}
-
-// Eq. 91 solved for the forebody. Its matrix always has D11 = D22 = m and
-// D12 = 0, so Crout's reduction comes down to eliminating X'' and Z'' from
-// the theta equation (the Schur complement); hand-written because that is
-// the whole solve, and the pivot is the quantity to check.
-bool solve_forebody(double mass, double d13, double d23, double inertia, const double e[3],
-                    BodyAcceleration& a) {
-    const double pivot = inertia - (d13 * d13 + d23 * d23) / mass;
-    // CROUT's EPS = 1e-12, relative to the inertia here.
-    if (!(std::fabs(pivot) > 1e-12 * std::fabs(inertia))) return false;
-    a.pitch = (e[2] - d13 * e[0] / mass - d23 * e[1] / mass) / pivot;
-    a.x = (e[0] - d13 * a.pitch) / mass;
-    a.z = (e[1] - d23 * a.pitch) / mass;
-    return true;
 }
 
 struct CallSetup {
@@ -109,19 +95,16 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
         att.sin_decel_pitch, att.cos_decel_pitch, s.decelerator.pitch_rate, dp_rate_speed);
 
     // 8) MATRIX: the forebody, eq. 91
-    const RiserLever lever = riser_lever(att, w.ends);
+    const RiserArms arms = riser_arms(w.riser, riser_lever(att, w.ends));
     const RiserKinematics& r = w.riser;
     const double pull = w.tension + w.damping_force;
-    const double mass = fb.mass;
-    const double d13 = -mass * (fb.cg_lateral * att.cos_pitch + fb.cg_axial * att.sin_pitch);
-    const double d23 = -mass * (fb.cg_lateral * att.sin_pitch - fb.cg_axial * att.cos_pitch);
+    const ForebodyMassMatrix fm = forebody_mass_matrix(fb, att);
     const double rate2 = s.forebody.pitch_rate * s.forebody.pitch_rate;
     const double e[3] = {
-        d23 * rate2 + pull * r.A / r.LT + out.forebody_forces.x,
-        -d13 * rate2 + pull * r.B / r.LT - mass * out.gravity + out.forebody_forces.z,
-        -out.gravity * d23 - pull * (r.A * lever.DADTHE + r.B * lever.DBDTHE) / r.LT +
-            out.forebody_forces.pitch};
-    out.singular = !solve_forebody(mass, d13, d23, fb.pitch_inertia, e, out.acceleration.forebody);
+        fm.d23 * rate2 + pull * r.A / r.LT + out.forebody_forces.x,
+        -fm.d13 * rate2 + pull * r.B / r.LT - fm.mass * out.gravity + out.forebody_forces.z,
+        -out.gravity * fm.d23 - pull * arms.forebody / r.LT + out.forebody_forces.pitch};
+    out.singular = !solve_forebody(fm, e, out.acceleration.forebody);
 
     // 9) the decelerator, eq. 93; its added mass is in the inertia, not the weight
     const double mp = out.decel_mass;
@@ -129,8 +112,8 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
     d.x = -(pull * r.A / r.LT - out.decel_forces.x) / mp;
     d.z = -(pull * r.B / r.LT - out.decel_forces.z) / mp -
           out.decel_gravity * ((mp - out.inflation.added_mass) / mp);
-    d.pitch = -(pull * (r.A * lever.DADTHP + r.B * lever.DBDTHP) / r.LT - out.decel_forces.pitch) /
-              out.inflation.pitch_inertia;
+    d.pitch =
+        -(pull * arms.decelerator / r.LT - out.decel_forces.pitch) / out.inflation.pitch_inertia;
 }
 
 }  // namespace
