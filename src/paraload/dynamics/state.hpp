@@ -1,6 +1,6 @@
 // The named state of the two bodies: the six generalized coordinates of the
 // manual (X, Z, theta, Xp, Zp, theta_p) and their rates. Only
-// integrate/state_vector.hpp packs it into the integrator's array.
+// dynamics/packed_state.hpp packs it into the integrator's array.
 #pragma once
 
 namespace paraload {

@@ -13,6 +13,10 @@
 // Hairer suggests: on the descent the step is held by the stability of a
 // damped swing mode (docs/numerics.md), where beta = 0.04 rejects one step
 // in five and 0.08 one in a hundred.
+//
+// Generic in the state S (integrate/state_traits.hpp: std::array<double, N>
+// or std::vector<double>), with the state's layout for the error norm;
+// Dopri5Stepper at the end is the current model's instantiation.
 #pragma once
 
 #include <algorithm>
@@ -22,24 +26,28 @@
 
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "paraload/integrate/state_traits.hpp"
 #include "paraload/integrate/state_vector.hpp"
 #include "paraload/integrate/tolerance_norm.hpp"
 
 namespace paraload {
 
-class Dopri5Stepper {
+template <typename S>
+class BasicDopri5Stepper {
   public:
+    using State = S;
     static constexpr int kOrder = 5;
 
-    Dopri5Stepper(double rtol, double atol) : norm_(rtol, atol) {}
+    // States of layout.size() components (std::invalid_argument for a
+    // fixed size that is not the layout's).
+    BasicDopri5Stepper(double rtol, double atol, const StateLayout& layout)
+        : norm_(rtol, atol, layout) {}
 
-    // The tolerance of component i (positions and angles: 0-5; rates: 6-11).
+    // The tolerance of component i (StateLayout: a position's is absolute).
     double scale(std::size_t i, double a, double b) const { return norm_.scale(i, a, b); }
 
     // RMS over components of v_i / scale_i, the scale taken at x and y.
-    double norm(const StateVector& v, const StateVector& x, const StateVector& y) const {
-        return norm_(v, x, y);
-    }
+    double norm(const S& v, const S& x, const S& y) const { return norm_(v, x, y); }
 
     // One trial step of size h from (t, x) with dx/dt = dxdt there. Six
     // evaluations of `system(x, dxdt, t)`; the last is at (t + h, x_new)
@@ -48,9 +56,11 @@ class Dopri5Stepper {
     // non-finite result returns infinity). The dense output then covers
     // [t, t + h] until the next try_step.
     template <typename System>
-    double try_step(System& system, const StateVector& x, const StateVector& dxdt, double t,
-                    double h, StateVector& x_new, StateVector& dxdt_new) {
-        StateVector err{};
+    double try_step(System& system, const S& x, const S& dxdt, double t, double h, S& x_new,
+                    S& dxdt_new) {
+        S err = zeros_like(x);
+        resize_like(x_new, x);
+        resize_like(dxdt_new, x);
         stepper_.do_step(std::ref(system), x, dxdt, t, x_new, dxdt_new, h, err);
         t_old_ = t;
         t_new_ = t + h;
@@ -66,10 +76,10 @@ class Dopri5Stepper {
 
     // The state at time tau within the last step tried (4th-order
     // continuous extension; exact at both ends).
-    StateVector state_at(double tau) const {
+    S state_at(double tau) const {
         if (tau == t_new_) return x_new_;
         if (tau == t_old_) return x_old_;
-        StateVector out{};
+        S out = zeros_like(x_old_);
         stepper_.calc_state(tau, out, x_old_, d_old_, t_old_, x_new_, d_new_, t_new_);
         return out;
     }
@@ -81,8 +91,8 @@ class Dopri5Stepper {
     // the next try_step; reproduces state_at() to rounding.
     struct Segment {
         double t0 = 0, t1 = 0;
-        std::array<StateVector, 6> nodes{};
-        StateVector at(double t) const {
+        std::array<S, 6> nodes{};
+        S at(double t) const {
             const double u = (t - t0) / (t1 - t0);
             // Lagrange weights on the six equally spaced nodes
             double w[6];
@@ -95,7 +105,7 @@ class Dopri5Stepper {
                 }
                 w[i] = num / den;
             }
-            StateVector x{};
+            S x = zeros_like(nodes[0]);
             for (std::size_t k = 0; k < x.size(); ++k)
                 for (int i = 0; i < 6; ++i) x[k] += w[i] * nodes[static_cast<std::size_t>(i)][k];
             return x;
@@ -139,12 +149,19 @@ class Dopri5Stepper {
   private:
     static constexpr double kSafe = 0.9, kFac1 = 0.2, kFac2 = 10., kBeta = 0.08;
     static constexpr double kExpo1 = 0.2 - kBeta * 0.75;
-    ToleranceNorm norm_;
+    BasicToleranceNorm<S> norm_;
     double facold_ = 1e-4;
     bool last_rejected_ = false;
-    boost::numeric::odeint::runge_kutta_dopri5<StateVector> stepper_;
+    boost::numeric::odeint::runge_kutta_dopri5<S> stepper_;
     double t_old_ = 0, t_new_ = 0;
-    StateVector x_old_{}, d_old_{}, x_new_{}, d_new_{};
+    S x_old_{}, d_old_{}, x_new_{}, d_new_{};
+};
+
+// The current model's: its 12 states (dynamics/packed_state.hpp) and layout.
+class Dopri5Stepper : public BasicDopri5Stepper<StateVector> {
+  public:
+    Dopri5Stepper(double rtol, double atol)
+        : BasicDopri5Stepper(rtol, atol, model_state_layout()) {}
 };
 
 }  // namespace paraload

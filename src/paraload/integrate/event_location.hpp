@@ -42,4 +42,13 @@ SignChange locate_sign_change(G&& g, double a, double b, double ga, double gb, d
     return out;
 }
 
+// The same for a switching function of the state, g(x), over a step's
+// dense output x(t) = state_at(t) (a stepper's state_at, a Segment's at):
+// generic in the state type, which only g and state_at see.
+template <typename StateAt, typename G>
+SignChange locate_state_sign_change(StateAt&& state_at, G&& g, double a, double b, double ga,
+                                    double gb, double tol) {
+    return locate_sign_change([&](double t) { return g(state_at(t)); }, a, b, ga, gb, tol);
+}
+
 }  // namespace paraload

@@ -24,7 +24,11 @@
 //    anyway: it is the next step's first stage).
 // The error norm and the tolerance rule are Dopri5Stepper's (ToleranceNorm).
 //
-// The Jacobian (12 evaluations) is kept while it works: it is refreshed
+// Generic in the state S as BasicDopri5Stepper (the Jacobian and W are
+// N x N Eigen matrices, of fixed size for std::array<double, N>);
+// Ros34pw2Stepper at the end is the current model's instantiation.
+//
+// The Jacobian (N evaluations) is kept while it works: it is refreshed
 // before the first step, after a rejected step, after a restart (an event
 // or a discontinuity), and when it is `jacobian_age` accepted steps old.
 // If the System has a member differenced(x, dxdt, t), the Jacobian's
@@ -39,6 +43,7 @@
 
 #include <Eigen/Dense>
 
+#include "paraload/integrate/state_traits.hpp"
 #include "paraload/integrate/state_vector.hpp"
 #include "paraload/integrate/tolerance_norm.hpp"
 
@@ -106,29 +111,35 @@ struct Ros34pw2Tableau {
     }
 };
 
-class Ros34pw2Stepper {
+template <typename S>
+class BasicRos34pw2Stepper {
   public:
+    using State = S;
     static constexpr int kOrder = 3;
-    using Matrix = Eigen::Matrix<double, 12, 12>;
-    using Vector = Eigen::Matrix<double, 12, 1>;
+    static constexpr int kEigenSize = StateTraits<S>::kEigenSize;
+    using Matrix = Eigen::Matrix<double, kEigenSize, kEigenSize>;
+    using Vector = Eigen::Matrix<double, kEigenSize, 1>;
 
-    Ros34pw2Stepper(double rtol, double atol, long jacobian_age = 8)
-        : norm_(rtol, atol), jacobian_age_(std::max(1L, jacobian_age)) {}
+    // States of layout.size() components (std::invalid_argument for a
+    // fixed size that is not the layout's).
+    BasicRos34pw2Stepper(double rtol, double atol, const StateLayout& layout, long jacobian_age = 8)
+        : norm_(rtol, atol, layout),
+          jacobian_age_(std::max(1L, jacobian_age)),
+          jacobian_(Matrix::Zero(static_cast<Eigen::Index>(layout.size()),
+                                 static_cast<Eigen::Index>(layout.size()))) {}
 
     double scale(std::size_t i, double a, double b) const { return norm_.scale(i, a, b); }
-    double norm(const StateVector& v, const StateVector& x, const StateVector& y) const {
-        return norm_(v, x, y);
-    }
+    double norm(const S& v, const S& x, const S& y) const { return norm_(v, x, y); }
 
     // One trial step of size h from (t, x) with dx/dt = dxdt there: the
-    // Jacobian when it is due (12 evaluations), three stage evaluations and
+    // Jacobian when it is due (N evaluations), three stage evaluations and
     // the last at (t + h, x_new), so dxdt_new is the derivative there (the
     // next step's first stage). Returns the error norm (<= 1: the step meets
     // the tolerances; a singular W matrix or a non-finite stage: infinity).
     // The dense output then covers [t, t + h] until the next try_step.
     template <typename System>
-    double try_step(System& system, const StateVector& x, const StateVector& dxdt, double t,
-                    double h, StateVector& x_new, StateVector& dxdt_new) {
+    double try_step(System& system, const S& x, const S& dxdt, double t, double h, S& x_new,
+                    S& dxdt_new) {
         static constexpr Ros34pw2Tableau::Transformed k = Ros34pw2Tableau::transformed();
         t_old_ = t;
         t_new_ = t + h;
@@ -152,18 +163,19 @@ class Ros34pw2Stepper {
                 y += k.a[i][j] * u[j];
                 rhs += (k.c[i][j] / h) * u[j];
             }
-            StateVector f{};
+            S f = zeros_like(x);
             system(as_state(y), f, t + k.stage_time[i] * h);
             rhs += as_vector(f);
             u[i] = lu_.solve(rhs);
         }
-        Vector y = x0, err = Vector::Zero();
+        Vector y = x0, err = Vector::Zero(x0.size());
         for (int i = 0; i < 4; ++i) {
             y += k.m[i] * u[i];
             err += (k.m[i] - k.m_hat[i]) * u[i];
         }
         x_new = as_state(y);
         if (!y.allFinite()) return fail(x_new, dxdt_new);
+        resize_like(dxdt_new, x);
         system(x_new, dxdt_new, t_new_);
         x_new_ = x_new;
         d_new_ = dxdt_new;
@@ -175,21 +187,21 @@ class Ros34pw2Stepper {
 
     // The state at time tau within the last step tried (cubic Hermite;
     // exact at both ends).
-    StateVector state_at(double tau) const { return segment().at(tau); }
+    S state_at(double tau) const { return segment().at(tau); }
     double step_start() const { return t_old_; }
     double step_end() const { return t_new_; }
 
     // The last step's dense output, kept past the next try_step.
     struct Segment {
         double t0 = 0, t1 = 0;
-        StateVector x0{}, f0{}, x1{}, f1{};
-        StateVector at(double t) const {
+        S x0{}, f0{}, x1{}, f1{};
+        S at(double t) const {
             if (t == t1) return x1;
             if (t == t0) return x0;
             const double h = t1 - t0, s = (t - t0) / h;
             const double h00 = (1. + 2. * s) * (1. - s) * (1. - s), h10 = s * (1. - s) * (1. - s);
             const double h01 = s * s * (3. - 2. * s), h11 = -s * s * (1. - s);
-            StateVector x{};
+            S x = zeros_like(x0);
             for (std::size_t i = 0; i < x.size(); ++i)
                 x[i] = h00 * x0[i] + h * h10 * f0[i] + h01 * x1[i] + h * h11 * f1[i];
             return x;
@@ -241,26 +253,34 @@ class Ros34pw2Stepper {
     static constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 6.;
     static constexpr double kExponent = 1. / 3.;
 
-    static Vector as_vector(const StateVector& s) { return Eigen::Map<const Vector>(s.data()); }
-    static StateVector as_state(const Vector& v) {
-        StateVector s{};
-        Eigen::Map<Vector>(s.data()) = v;
+    static Vector as_vector(const S& s) {
+        if constexpr (kEigenSize == Eigen::Dynamic)
+            return Eigen::Map<const Vector>(s.data(), static_cast<Eigen::Index>(s.size()));
+        else
+            return Eigen::Map<const Vector>(s.data());
+    }
+    static S as_state(const Vector& v) {
+        S s = StateTraits<S>::zeros(static_cast<std::size_t>(v.size()));
+        if constexpr (kEigenSize == Eigen::Dynamic)
+            Eigen::Map<Vector>(s.data(), v.size()) = v;
+        else
+            Eigen::Map<Vector>(s.data()) = v;
         return s;
     }
-    double fail(StateVector& x_new, StateVector& dxdt_new) {
+    double fail(S& x_new, S& dxdt_new) {
         x_new = x_new_ = x_old_;
         dxdt_new = d_new_ = d_old_;
         return HUGE_VAL;
     }
 
     template <typename System>
-    void update_jacobian(System& system, const StateVector& x, const StateVector& f0, double t) {
+    void update_jacobian(System& system, const S& x, const S& f0, double t) {
         constexpr double kUround = std::numeric_limits<double>::epsilon();
         for (std::size_t j = 0; j < x.size(); ++j) {
-            StateVector xp = x;
+            S xp = x;
             xp[j] += std::sqrt(kUround * std::max(1e-5, std::fabs(x[j])));
             const double delta = xp[j] - x[j];  // the increment as represented
-            StateVector fp{};
+            S fp = zeros_like(x);
             if constexpr (requires { system.differenced(xp, fp, t); })
                 system.differenced(xp, fp, t);
             else
@@ -275,16 +295,23 @@ class Ros34pw2Stepper {
         jacobian_steps_ = 0;
     }
 
-    ToleranceNorm norm_;
+    BasicToleranceNorm<S> norm_;
     long jacobian_age_;
-    Matrix jacobian_ = Matrix::Zero();
+    Matrix jacobian_;
     Eigen::PartialPivLU<Matrix> lu_;
     bool jacobian_current_ = false, jacobian_finite_ = true, jacobian_at_start_ = false;
     long jacobian_steps_ = 0, jacobians_ = 0;
     bool has_accepted_ = false, last_rejected_ = false;
     double h_accepted_ = 0, err_accepted_ = 1e-2;
     double t_old_ = 0, t_new_ = 0;
-    StateVector x_old_{}, d_old_{}, x_new_{}, d_new_{};
+    S x_old_{}, d_old_{}, x_new_{}, d_new_{};
+};
+
+// The current model's: its 12 states (dynamics/packed_state.hpp) and layout.
+class Ros34pw2Stepper : public BasicRos34pw2Stepper<StateVector> {
+  public:
+    Ros34pw2Stepper(double rtol, double atol, long jacobian_age = 8)
+        : BasicRos34pw2Stepper(rtol, atol, model_state_layout(), jacobian_age) {}
 };
 
 }  // namespace paraload
