@@ -8,6 +8,14 @@
 // memory, and with elastic suspension lines SUSPEN moves the decelerator
 // inside the call, a move these in-place increments carry into the result.
 // (Read with the OCR repaired: DO 76 I=4,6 and XP=XP-DT*(...).)
+//
+// Unlike the other steppers it stays bound to the named State, on purpose:
+// it exists to reproduce the 1973 program's sequence bit for bit, which
+// only the 1973 model has (IntegratorSettings refuses the listing's call
+// sequence with any other integrator, and a component that adds states is
+// not part of that program); its increments are those of the second-order
+// form q'' = f over the six coordinates, which a component's first-order
+// states would not have; and it moves the State the call itself moves.
 #pragma once
 
 #include <array>
@@ -17,15 +25,16 @@
 namespace paraload {
 
 namespace detail {
-inline std::array<double*, 6> positions(State& s) {
+inline constexpr int kCoordinates = 6;  // X, Z, theta, Xp, Zp, theta_p
+inline std::array<double*, kCoordinates> positions(State& s) {
     return {&s.forebody.x,    &s.forebody.z,    &s.forebody.pitch,
             &s.decelerator.x, &s.decelerator.z, &s.decelerator.pitch};
 }
-inline std::array<double*, 6> rates(State& s) {
+inline std::array<double*, kCoordinates> rates(State& s) {
     return {&s.forebody.x_rate,    &s.forebody.z_rate,    &s.forebody.pitch_rate,
             &s.decelerator.x_rate, &s.decelerator.z_rate, &s.decelerator.pitch_rate};
 }
-inline std::array<double, 6> as_array(const Acceleration& a) {
+inline std::array<double, kCoordinates> as_array(const Acceleration& a) {
     return {a.forebody.x,    a.forebody.z,    a.forebody.pitch,
             a.decelerator.x, a.decelerator.z, a.decelerator.pitch};
 }
@@ -34,13 +43,13 @@ inline std::array<double, 6> as_array(const Acceleration& a) {
 // `call(state, t)` returns the accelerations and may change `state`.
 template <typename Call>
 void legacy_rk4_1973_step(State& s, double& t, double dt, Call&& call) {
-    std::array<std::array<double, 6>, 4> aa{};  // AA(I,J) = acceleration * DT
+    std::array<std::array<double, detail::kCoordinates>, 4> aa{};  // AA(I,J) = acceleration * DT
     const auto x = detail::positions(s);
     const auto v = detail::rates(s);
     for (int j = 0; j < 4; ++j) {
         const auto acc = detail::as_array(call(s, t));
-        for (int i = 0; i < 6; ++i) aa[j][i] = acc[i] * dt;
-        for (int i = 0; i < 6; ++i) {
+        for (int i = 0; i < detail::kCoordinates; ++i) aa[j][i] = acc[i] * dt;
+        for (int i = 0; i < detail::kCoordinates; ++i) {
             double& xi = *x[i];
             double& vi = *v[i];
             switch (j) {
@@ -62,7 +71,7 @@ void legacy_rk4_1973_step(State& s, double& t, double dt, Call&& call) {
         }
         if (j == 0 || j == 2) t = t + dt / 2.;
     }
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < detail::kCoordinates; ++i) {
         double& xi = *x[i];
         double& vi = *v[i];
         vi = vi - aa[2][i];
