@@ -120,7 +120,7 @@ struct IntegratorStats {
     long event_evaluations = 0;     // locating events on the dense output
     long peak_evaluations = 0;      // locating the peak tension
     long print_evaluations = 0;     // printed blocks
-    long jacobian_evaluations = 0;  // ros34pw2: differencing the Jacobian (12 each)
+    long jacobian_evaluations = 0;  // ros34pw2: differencing the Jacobian (one per state component)
     long events = 0;                // RunResult::events.size()
     double smallest_step = 0;       // [s], accepted steps (0 if none)
     double largest_step = 0;        // [s]
