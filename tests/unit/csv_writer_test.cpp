@@ -1,15 +1,18 @@
-// The CSV of printed blocks: the manual's header preceded by RUN, and values
-// that read back to the same doubles.
+// The CSV of printed blocks: the manual's names preceded by RUN, each with
+// the unit docs/names.md gives it, and values that read back to the same
+// doubles.
 #include "paraload/io/output/csv_writer.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -48,7 +51,12 @@ PrintRecord awkward_record(double seed) {
     return r;
 }
 
-TEST(CsvWriter, HeaderIsTheManualsHeaderPrecededByRun) {
+// A heading without its " [unit]".
+std::string name_of(const std::string& heading) {
+    return heading.substr(0, heading.find(" ["));
+}
+
+TEST(CsvWriter, HeaderIsTheManualsNamesPrecededByRunEachWithItsUnit) {
     std::ifstream in(kSampleRows);
     ASSERT_TRUE(in.good()) << "cannot read " << kSampleRows;
     std::string reference;
@@ -57,8 +65,54 @@ TEST(CsvWriter, HeaderIsTheManualsHeaderPrecededByRun) {
 
     std::ostringstream out;
     write_csv_header(out);
-    EXPECT_EQ(out.str(), "RUN," + reference + "\n");
-    EXPECT_EQ(split(reference, ',').size(), static_cast<std::size_t>(kPrintColumns));
+    const auto lines = lines_of(out.str());
+    ASSERT_EQ(lines.size(), 1u);
+    const auto headings = split(lines[0], ',');
+    const auto names = split(reference, ',');
+    ASSERT_EQ(names.size(), static_cast<std::size_t>(kPrintColumns));
+    ASSERT_EQ(headings.size(), names.size() + 1);
+    EXPECT_EQ(headings[0], "RUN");
+    for (std::size_t i = 0; i < names.size(); ++i)
+        EXPECT_EQ(name_of(headings[i + 1]), names[i]) << headings[i + 1];
+    for (const char* heading :
+         {"T [s]", "TENS [N]", "THPDDE [deg/s]", "XDD [m/s^2]", "AM", "CA", "DYPR [N/m^2]",
+          "IY [kg m^2]", "RHO [kg/m^3]", "NA [g]", "CMQ [1/rad]", "C [N s/m]", "TORQ [N m]"})
+        EXPECT_NE(std::find(headings.begin(), headings.end(), heading), headings.end()) << heading;
+}
+
+// The header's units are the ones docs/names.md gives each printed quantity.
+TEST(CsvWriter, HeaderUnitsAreTheUnitsOfNamesMd) {
+    std::ifstream in(PARALOAD_TEST_DATA "/../docs/names.md");
+    ASSERT_TRUE(in.good());
+    std::map<std::string, std::string> unit_of;  // names.md's table (b): name -> unit
+    bool in_outputs = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("## ", 0) == 0) in_outputs = line.find("(b)") != std::string::npos;
+        if (!in_outputs || line.rfind("| ", 0) != 0) continue;
+        const auto cells =
+            split(line, '|');  // "", " 8 ", " TENS ", " `riser_tension` ", " N ", ...
+        if (cells.size() < 6 || cells[1].find_first_not_of(" 0123456789") != std::string::npos)
+            continue;
+        auto trim = [](std::string t) {
+            t.erase(0, t.find_first_not_of(' '));
+            t.erase(t.find_last_not_of(' ') + 1);
+            return t;
+        };
+        std::string unit = trim(cells[4]);
+        for (const auto& [from, to] : {std::pair<std::string, std::string>{"²", "^2"}, {"³", "^3"}})
+            for (std::size_t at; (at = unit.find(from)) != std::string::npos;)
+                unit.replace(at, from.size(), to);
+        unit_of[trim(cells[2])] = unit == "–" ? "" : unit;
+    }
+    ASSERT_EQ(unit_of.size(), static_cast<std::size_t>(kPrintColumns));
+    std::ostringstream out;
+    write_csv_header(out);
+    const auto headings = split(lines_of(out.str()).at(0), ',');
+    for (std::size_t i = 1; i < headings.size(); ++i) {
+        const std::string name = name_of(headings[i]);
+        ASSERT_TRUE(unit_of.count(name)) << name;
+        EXPECT_EQ(headings[i], unit_of[name].empty() ? name : name + " [" + unit_of[name] + "]");
+    }
 }
 
 TEST(CsvWriter, OneRowPerBlockIncludingTheFinalOne) {

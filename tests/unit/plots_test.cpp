@@ -15,6 +15,11 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "paraload/dynamics/model.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
 #include "paraload/io/output/csv_writer.hpp"
@@ -64,12 +69,13 @@ std::vector<std::string> split(const std::string& line, char sep) {
     return out;
 }
 
-// The CSV's columns by name: one vector per column.
+// The CSV's columns by name (the heading without its unit): one vector per column.
 std::map<std::string, std::vector<double>> csv_columns(const std::string& text) {
     std::istringstream in(text);
     std::string line;
     std::getline(in, line);
-    const auto header = split(line, ',');
+    auto header = split(line, ',');
+    for (std::string& heading : header) heading = heading.substr(0, heading.find(" ["));
     std::map<std::string, std::vector<double>> columns;
     while (std::getline(in, line)) {
         const auto fields = split(line, ',');
@@ -141,6 +147,130 @@ TEST(Plots, DataFileHoldsTheCsvColumnsValueForValue) {
     }
     EXPECT_EQ(row, sample().result.blocks.size());
     EXPECT_EQ(row, columns.at("T").size());
+}
+
+// Runs gnuplot on `script` in `dir` without a shell (as a user re-running a
+// saved script would); returns its exit status.
+int rerun_gnuplot(const fs::path& dir, const std::string& script) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    std::string program = "gnuplot", arg = script;
+    char* argv[] = {program.data(), arg.data(), nullptr};
+    pid_t pid = 0;
+    const int error = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) return -1;
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Every file in `dir` whose name starts with "pwned".
+std::vector<std::string> markers_in(const fs::path& dir) {
+    std::vector<std::string> found;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().rfind("pwned", 0) == 0) found.push_back(e.path().string());
+    return found;
+}
+
+// Each way of leaving a gnuplot string or of running a command from inside
+// one. Each command would create a file pwned* in gnuplot's working directory.
+const std::vector<std::string>& hostile_titles() {
+    static const std::vector<std::string> titles = {
+        "backquote `touch pwned_backquote` end",
+        "double \" . system(\"touch pwned_double\") . \" end",
+        "single ' . system('touch pwned_single') . ' end",
+        "backslash \\' . system(\"touch pwned_backslash\") . '\\ end",
+        "newline\n!touch pwned_newline\nprint system(\"touch pwned_newline2\")",
+        "carriage return\r!touch pwned_cr\r\nend",
+        "continued \\\n!touch pwned_continued",
+        "macro @GPVAL_PWD @x system(\"touch pwned_macro\")",
+        "enhanced {/Symbol a}^{2}_{3} &{xx} %s %d <b>&amp; ; # end",
+        "control \x01\x1b[31m\x7f bytes \xff\xfe \xc0\xaf \xed\xa0\x80 \xc2\x85 end",
+        "tail backslash \\",
+        "",
+    };
+    return titles;
+}
+
+TEST(Plots, PrintableTextIsUtf8WithoutControlCharacters) {
+    EXPECT_EQ(printable_text("a\tb\rc\nd\x01\x7f"), "a b c\nd  ");
+    EXPECT_EQ(printable_text("\xff"), "\xEF\xBF\xBD");
+    EXPECT_EQ(printable_text("\xc0\xaf"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong '/'
+    EXPECT_EQ(printable_text("\xed\xa0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // surrogate
+    EXPECT_EQ(printable_text("\xc2\x85"), " ");                                         // C1 NEL
+    EXPECT_EQ(printable_text("N/m\xc2\xb2 \xe2\x80\x94 \xf0\x9f\x9a\x80"),
+              "N/m\xc2\xb2 \xe2\x80\x94 \xf0\x9f\x9a\x80");  // ², —, a 4-byte character
+    EXPECT_EQ(printable_text("cut \xe2\x80"), "cut \xEF\xBF\xBD\xEF\xBF\xBD");
+}
+
+// gnuplot reads each string back as the text itself and runs nothing: one
+// gnuplot prints every title to a file.
+TEST(Plots, GnuplotStringReadsBackAsTheTextAndRunsNothing) {
+    const fs::path dir = fresh_dir("gnuplot_string");
+    fs::create_directories(dir);
+    std::string script = "set print 'printed.txt'\n", expected;
+    for (const std::string& title : hostile_titles()) {
+        script += "print " + gnuplot_string(title) + "\n";
+        expected += printable_text(title) + "\n";
+    }
+    std::ofstream(dir / "strings.gp") << script;
+    ASSERT_EQ(rerun_gnuplot(dir, "strings.gp"), 0) << script;
+    EXPECT_EQ(slurp(dir / "printed.txt"), expected) << script;
+    EXPECT_EQ(markers_in(dir), std::vector<std::string>{}) << script;
+}
+
+// A title (HEADER card, case file header, CSV file name) is text, never
+// gnuplot commands, as the plots are drawn and when a saved script is re-run.
+TEST(Plots, TitlesNeverReachGnuplotsCommandLanguage) {
+    PlotData data = plot_data(sample().result, sample().input);
+    // Every 10th block: the figures are the same kind, drawn faster.
+    for (const PlotColumn& c : plot_columns()) {
+        std::vector<double>& v = data.*c.values;
+        std::vector<double> fewer;
+        for (std::size_t i = 0; i < v.size(); i += 10) fewer.push_back(v[i]);
+        v = fewer;
+    }
+    PlotOptions small;
+    small.png_width = 400;
+    small.png_height = 500;
+    for (std::size_t i : {0, 1, 2, 3, 4, 6, 9}) {
+        const std::string& title = hostile_titles()[i];
+        const fs::path dir = fresh_dir("inject" + std::to_string(i));
+        data.title = title;
+        ASSERT_NO_THROW(write_plots(dir.string(), data, small)) << title;
+        EXPECT_EQ(markers_in(dir), std::vector<std::string>{}) << title;
+        const std::string svg = slurp(dir / "run1_figure10.svg");
+        // The title is drawn as text: its first word survives.
+        EXPECT_NE(svg.find(title.substr(0, title.find_first_of(" \n"))), std::string::npos)
+            << title;
+        // No control character other than a newline or a tab reaches the SVG.
+        EXPECT_EQ(
+            std::count_if(
+                svg.begin(), svg.end(),
+                [](char c) { return (c >= 0 && c < 0x20 && c != '\n' && c != '\t') || c == 0x7f; }),
+            0)
+            << title;
+        EXPECT_EQ(rerun_gnuplot(dir, "run1_figure10.gp"), 0) << title;
+        EXPECT_EQ(markers_in(dir), std::vector<std::string>{}) << "re-run: " << title;
+    }
+}
+
+TEST(Plots, TitleTextIsDrawnAsGiven) {
+    PlotData data = plot_data(sample().result, sample().input);
+    data.title = "A `b` \"c\" 'd' \\e @f {g} system(\"h\")\nsecond line";
+    const fs::path dir = fresh_dir("title_text");
+    write_plots(dir.string(), data);
+    const std::string svg = slurp(dir / "run1_figure10.svg");
+    EXPECT_NE(svg.find("A `b` \"c\" 'd' \\e @f {g} system(\"h\")"), std::string::npos) << svg;
+    EXPECT_NE(svg.find("second line"), std::string::npos);
+    // The data file's comment keeps the title on its comment line.
+    const std::string dat = slurp(dir / "run1.dat");
+    EXPECT_NE(dat.find("# paraload plot data, run 1: A `b`"), std::string::npos) << dat;
+    EXPECT_EQ(dat.find("\nsecond line"), std::string::npos) << dat;
 }
 
 TEST(Plots, MissingGnuplotIsAClearError) {
@@ -256,6 +386,40 @@ TEST(RunCsv, RefusesAMalformedFileNamingTheLine) {
     std::string crlf;
     for (char ch : csv) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
     EXPECT_EQ(refusal(crlf + "\r\n"), "(accepted)");
+}
+
+// The header before units were added (RUN,T,X,...) reads the same values.
+TEST(RunCsv, ReadsTheHeaderWithoutUnits) {
+    const std::string csv = sample_csv();
+    std::string old_header = line_of(csv, 1);
+    ASSERT_NE(old_header.find("TENS [N]"), std::string::npos) << old_header;
+    for (std::size_t at; (at = old_header.find(" [")) != std::string::npos;)
+        old_header.erase(at, old_header.find(']', at) - at + 1);
+    ASSERT_EQ(old_header.rfind("RUN,T,X,XD,XDD,", 0), 0u) << old_header;
+    const std::vector<PlotData> now = parse_run_csv(csv, "new.csv");
+    const std::vector<PlotData> before = parse_run_csv(with_line(csv, 1, old_header), "old.csv");
+    ASSERT_EQ(now.size(), 1u);
+    ASSERT_EQ(before.size(), 1u);
+    for (const PlotColumn& c : plot_columns())
+        EXPECT_EQ(before[0].*c.values, now[0].*c.values) << c.name;
+}
+
+// A plotted column in a unit paraload does not write would be drawn wrong.
+TEST(RunCsv, RefusesAPlottedColumnInAnotherUnit) {
+    const std::string csv = sample_csv();
+    std::string header = line_of(csv, 1);
+    header.replace(header.find("TENS [N]"), 8, "TENS [kN]");
+    EXPECT_NE(refusal(with_line(csv, 1, header))
+                  .find("bad.csv:line 1:field TENS: expected the column in the unit paraload "
+                        "writes, \"TENS [N]\", found \"TENS [kN]\""),
+              std::string::npos)
+        << refusal(with_line(csv, 1, header));
+    std::string broken = line_of(csv, 1);
+    broken.replace(broken.find("V [m/s]"), 7, "V [m/s");
+    EXPECT_NE(refusal(with_line(csv, 1, broken))
+                  .find("bad.csv:line 1:field V: expected a column heading NAME or NAME [UNIT]"),
+              std::string::npos)
+        << refusal(with_line(csv, 1, broken));
 }
 
 TEST(RunCsv, UnreadableFileIsRefused) {

@@ -61,7 +61,12 @@ TEST_F(Cli, SampleDeckWritesListingAndCsv) {
     std::getline(csv, header);
     std::getline(ref, ref_header);
     if (!ref_header.empty() && ref_header.back() == '\r') ref_header.pop_back();
-    EXPECT_EQ(header, "RUN," + ref_header);
+    // The manual's names, each with its unit: "RUN,T [s],X [m],...".
+    std::string names = header;
+    for (std::size_t at; (at = names.find(" [")) != std::string::npos;)
+        names.erase(at, names.find(']', at) - at + 1);
+    EXPECT_EQ(names, "RUN," + ref_header);
+    EXPECT_NE(header.find(",TENS [N],"), std::string::npos) << header;
     int rows = 0;
     for (std::string line; std::getline(csv, line);) {
         EXPECT_EQ(line.rfind("1,", 0), 0u);

@@ -1,5 +1,6 @@
 #include "paraload/io/output/csv_writer.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -19,11 +20,26 @@ void append_value(std::string& line, double v) {
 
 }  // namespace
 
+std::string csv_column_heading(const PrintColumn& column) {
+    std::string heading(column.name);
+    if (column.unit.empty()) return heading;  // a bare number (Mach, a coefficient)
+    heading += " [";
+    // "m/s2" is written m/s^2: an exponent is a digit after a letter.
+    for (std::size_t i = 0; i < column.unit.size(); ++i) {
+        const char c = column.unit[i];
+        if (c >= '0' && c <= '9' && i > 0 &&
+            std::isalpha(static_cast<unsigned char>(column.unit[i - 1])))
+            heading += '^';
+        heading += c;
+    }
+    return heading + ']';
+}
+
 void write_csv_header(std::ostream& out) {
     std::string line = "RUN";
     for (const PrintColumn& column : kPrintColumnTable) {
         line += ',';
-        line += column.name;
+        line += csv_column_heading(column);
     }
     line += '\n';
     out << line;

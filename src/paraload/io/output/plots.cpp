@@ -1,11 +1,16 @@
 #include "paraload/io/output/plots.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -28,26 +33,65 @@ std::string fixed(const char* fmt, double v) {
     return buffer;
 }
 
-// A gnuplot double-quoted string (\n is a line break inside it).
-std::string gp_string(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '\\' || c == '"') out += '\\';
-        if (c == '\n') {
-            out += "\\n";
+// Text from an input (a HEADER card, a case file's header, a CSV's file
+// name) made safe to draw: valid UTF-8 (a byte that is not becomes U+FFFD)
+// with no control character but the newline (each other becomes a space), so
+// that neither gnuplot nor the SVG it writes can read it as anything but text.
+std::string printable_impl(const std::string& s) {
+    std::string out;
+    const auto byte = [&](std::size_t i) {
+        return i < s.size() ? static_cast<unsigned char>(s[i]) : 0u;
+    };
+    const auto continuation = [&](std::size_t i) { return (byte(i) & 0xC0u) == 0x80u; };
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned c = byte(i);
+        if (c < 0x80) {
+            out += (c < 0x20 && c != '\n') || c == 0x7F ? ' ' : static_cast<char>(c);
+            ++i;
             continue;
         }
-        out += c;
+        // The length of a well-formed sequence starting with c (RFC 3629:
+        // no overlong forms, no surrogates, nothing above U+10FFFF), or 0.
+        std::size_t n = 0;
+        if (c >= 0xC2 && c <= 0xDF && continuation(i + 1)) {
+            n = 2;
+        } else if (c >= 0xE0 && c <= 0xEF && continuation(i + 1) && continuation(i + 2)) {
+            const unsigned c1 = byte(i + 1);
+            if ((c != 0xE0 || c1 >= 0xA0) && (c != 0xED || c1 < 0xA0)) n = 3;
+        } else if (c >= 0xF0 && c <= 0xF4 && continuation(i + 1) && continuation(i + 2) &&
+                   continuation(i + 3)) {
+            const unsigned c1 = byte(i + 1);
+            if ((c != 0xF0 || c1 >= 0x90) && (c != 0xF4 || c1 < 0x90)) n = 4;
+        }
+        if (n == 0) {
+            out += "\xEF\xBF\xBD";  // U+FFFD
+            ++i;
+        } else if (n == 2 && c == 0xC2 && byte(i + 1) < 0xA0) {
+            out += ' ';  // a C1 control character
+            i += n;
+        } else {
+            out.append(s, i, n);
+            i += n;
+        }
     }
-    return out + "\"";
+    return out;
 }
 
-// A POSIX shell single-quoted word.
-std::string sh_quote(const std::string& s) {
+// Text as a gnuplot string expression that gnuplot reads as text and nothing
+// else. A single-quoted string is the only kind gnuplot substitutes nothing
+// in: no `command` (backquotes run a shell command anywhere else on a line,
+// double-quoted strings included), no @macro, no backslash escape; a ' is
+// written ''. A newline would end the command, so each line is its own
+// single-quoted string, joined by the double-quoted "\n". The terminals are
+// noenhanced, so { } ^ _ @ & are drawn as they are.
+std::string gp_text(const std::string& text) {
+    const std::string s = printable_impl(text);
     std::string out = "'";
     for (char c : s) {
         if (c == '\'')
-            out += "'\\''";
+            out += "''";
+        else if (c == '\n')
+            out += "' . \"\\n\" . '";
         else
             out += c;
     }
@@ -110,8 +154,8 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
          ".png. To restyle, edit this file and rerun it from its directory:\n";
     s += "#   gnuplot " + f.stem + ".gp\n";
     s += "set encoding utf8\n";
-    s += "datafile = " + gp_string(dat) + "\n";
-    s += "page_title = " + gp_string(title) + "\n";
+    s += "datafile = " + gp_text(dat) + "\n";
+    s += "page_title = " + gp_text(title) + "\n";
     s += "t_min = " + shortest(t0) + "\nt_max = " + shortest(t1) + "\n";
     double peak = 0, peak_t = 0;
     if (f.mark_peak) {
@@ -130,8 +174,8 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
         }
         s += "peak_N = " + shortest(peak) + "\npeak_t = " + shortest(peak_t) + "\n";
         s += "peak_text = " +
-             gp_string(fixed("peak %.0f N", peak) + fixed(" at T = %.3f s", peak_t) +
-                       (d.peak_tension ? " (over every step)" : "")) +
+             gp_text(fixed("peak %.0f N", peak) + fixed(" at T = %.3f s", peak_t) +
+                     (d.peak_tension ? " (over every step)" : "")) +
              "\n";
         s += "$peak << EOD\n" + shortest(peak_t) + " " + shortest(peak) + "\nEOD\n";
     }
@@ -145,11 +189,11 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
     s += "    set terminal svg size " + std::to_string(o.png_width) + "," +
          std::to_string(f.height) +
          " dynamic noenhanced font \"Helvetica,14\" background rgb \"white\"\n";
-    s += "    set output " + gp_string(f.stem + ".svg") + "\n";
+    s += "    set output " + gp_text(f.stem + ".svg") + "\n";
     s += "  } else {\n";
     s += "    set terminal pngcairo size " + std::to_string(o.png_width) + "," +
          std::to_string(f.height) + " noenhanced font \"Helvetica,12\" background rgb \"white\"\n";
-    s += "    set output " + gp_string(f.stem + ".png") + "\n";
+    s += "    set output " + gp_text(f.stem + ".png") + "\n";
     s += "  }\n";
     s += "  reset\n";
     s += "  set multiplot title page_title font \",15\"\n";
@@ -166,7 +210,7 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
         s += "  # panel " + std::to_string(p + 1) + ": " + panel.label + "\n";
         s += "  set tmargin at screen " + fixed("%.4f", ptop) + "\n";
         s += "  set bmargin at screen " + fixed("%.4f", pbottom) + "\n";
-        s += "  set label 10 " + gp_string(panel.label) + " at screen 0.035, screen " +
+        s += "  set label 10 " + gp_text(panel.label) + " at screen 0.035, screen " +
              fixed("%.4f", 0.5 * (ptop + pbottom)) + " center rotate by 90\n";
         // A tension is never negative: start its axis at zero.
         s += tension ? "  set yrange [0:*]\n" : "  set yrange [*:*]\n";
@@ -196,28 +240,62 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
     return s;
 }
 
+// Runs gnuplot on the script in `dir` directly, without a shell, so that no
+// file or directory name is ever read as shell syntax; what it prints (stdout
+// and stderr) goes into the error message.
 void run_gnuplot(const PlotOptions& o, const fs::path& dir, const std::string& script_name) {
-    const std::string command = "cd " + sh_quote(dir.string()) + " && " + sh_quote(o.gnuplot) +
-                                " " + sh_quote(script_name) + " 2>&1";
-    std::fflush(nullptr);
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) throw PlotError("cannot start gnuplot (" + o.gnuplot + "): popen failed");
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0)
+        throw PlotError("cannot run gnuplot (" + o.gnuplot + "): " + std::strerror(errno));
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
+    std::string program = o.gnuplot, argument = script_name;
+    char* argv[] = {program.data(), argument.data(), nullptr};
+    pid_t pid = 0;
+    const int error = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    if (error != 0) {
+        ::close(fds[0]);
+        if (error == ENOENT)
+            throw PlotError("gnuplot not found: cannot run '" + o.gnuplot +
+                            "' (install gnuplot, e.g. the Debian package gnuplot-nox)");
+        throw PlotError("cannot run gnuplot (" + o.gnuplot + "): " + std::strerror(error));
+    }
     std::string output;
     char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-    const int status = pclose(pipe);
-    if (status == -1) throw PlotError("cannot run gnuplot (" + o.gnuplot + "): pclose failed");
+    for (;;) {
+        const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+        if (n > 0) {
+            output.append(buffer, static_cast<std::size_t>(n));
+        } else if (n == 0 || errno != EINTR) {
+            break;
+        }
+    }
+    ::close(fds[0]);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) == -1)
+        if (errno != EINTR)
+            throw PlotError("cannot run gnuplot (" + o.gnuplot + "): " + std::strerror(errno));
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (code == 127)
-        throw PlotError("gnuplot not found: cannot run '" + o.gnuplot +
-                        "' (install gnuplot, e.g. the Debian package gnuplot-nox)" +
-                        (output.empty() ? "" : ": " + output));
     if (code != 0)
         throw PlotError("gnuplot failed (exit status " + std::to_string(code) + ") on " +
                         (dir / script_name).string() + (output.empty() ? "" : ":\n" + output));
 }
 
 }  // namespace
+
+std::string printable_text(const std::string& text) {
+    return printable_impl(text);
+}
+
+std::string gnuplot_string(const std::string& text) {
+    return gp_text(text);
+}
 
 const std::vector<PlotColumn>& plot_columns() {
     static const std::vector<PlotColumn> columns{
@@ -275,7 +353,13 @@ std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
 
     // The data: the CSV's columns and values (shortest round-trip text).
     std::string dat = "# paraload plot data, run " + std::to_string(d.run_number);
-    if (!d.title.empty()) dat += ": " + d.title;
+    if (!d.title.empty()) {
+        // One comment line: the title's line breaks become " / ".
+        std::string title = printable_impl(d.title);
+        for (std::size_t at; (at = title.find('\n')) != std::string::npos;)
+            title.replace(at, 1, " / ");
+        dat += ": " + title;
+    }
     dat += "\n# one row per printed block; columns (CSV names, units):\n#";
     for (const PlotColumn& c : plot_columns()) dat += std::string(" ") + c.name;
     dat += "\n#";

@@ -12,7 +12,10 @@
 //   DIR/runN_figure10a.gp      figure as SVG and as PNG. Edit and rerun
 //   DIR/runN_tension.gp        (`cd DIR && gnuplot runN_figure10.gp`) to restyle.
 //   DIR/runN_figure10.svg .png, DIR/runN_figure10a.svg .png, DIR/runN_tension.svg .png
-// The scripts name the data file and the images relative to DIR.
+// The scripts name the data file and the images relative to DIR. The title
+// is text from an input (a HEADER card, a case file's header, a CSV's file
+// name): it reaches gnuplot only as gnuplot_string(), never as commands, and
+// gnuplot is run without a shell.
 #pragma once
 
 #include <optional>
@@ -50,6 +53,16 @@ struct PlotColumn {
     std::vector<double> PlotData::*values;
 };
 const std::vector<PlotColumn>& plot_columns();
+
+// Text from an input as it is drawn: valid UTF-8 (a byte that is not becomes
+// U+FFFD) with no control character but the newline (each becomes a space).
+std::string printable_text(const std::string& text);
+
+// Text as a gnuplot string expression that reads back as printable_text(text)
+// and runs nothing: single-quoted strings (in which gnuplot substitutes no
+// `command`, no @macro and no backslash escape) with ' doubled, each line
+// joined by "\n".
+std::string gnuplot_string(const std::string& text);
 
 // From a run: the printed blocks, the case's HEADER, the run's peak tension.
 PlotData plot_data(const RunResult& result, const Case& c);

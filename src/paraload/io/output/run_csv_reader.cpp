@@ -9,6 +9,8 @@
 #include <map>
 #include <sstream>
 
+#include "paraload/io/output/csv_writer.hpp"
+
 namespace paraload {
 namespace {
 
@@ -69,23 +71,49 @@ std::vector<PlotData> parse_run_csv(std::string_view text, const std::string& fi
         }
     }
     if (lines.empty() || strip(lines[0]).empty())
-        refuse(1, "", "expected the header of a paraload CSV (RUN,T,X,...), found an empty line");
+        refuse(1, "",
+               "expected the header of a paraload CSV (RUN,T [s],X [m],...), found an empty line");
 
     const std::vector<std::string_view> header = split(lines[0]);
     if (strip(header[0]) != "RUN")
         refuse(1, "",
                "expected the header of a paraload CSV, starting with RUN, found \"" +
                    std::string(strip(lines[0]).substr(0, 40)) + "\"");
+    // A heading is NAME [UNIT] (or a bare NAME: the header before units were
+    // added, and bare numbers); columns are found by NAME.
+    std::vector<std::string_view> names(header.size()), units(header.size());
+    for (std::size_t h = 0; h < header.size(); ++h) {
+        const std::string_view heading = strip(header[h]);
+        const std::size_t open = heading.find('[');
+        names[h] = strip(heading.substr(0, open));
+        if (open != std::string_view::npos) {
+            const std::size_t close = heading.find(']', open);
+            if (close == std::string_view::npos || !strip(heading.substr(close + 1)).empty())
+                refuse(1, std::string(names[h]),
+                       "expected a column heading NAME or NAME [UNIT], found \"" +
+                           std::string(heading.substr(0, 40)) + "\"");
+            units[h] = strip(heading.substr(open + 1, close - open - 1));
+        }
+    }
     const auto& columns = plot_columns();
     std::vector<std::size_t> index(columns.size());
     for (std::size_t c = 0; c < columns.size(); ++c) {
         std::size_t found = 0;
         for (std::size_t h = 1; h < header.size(); ++h)
-            if (strip(header[h]) == columns[c].name) found = h;
+            if (names[h] == columns[c].name) found = h;
         if (found == 0)
             refuse(1, columns[c].name,
                    std::string("the header has no column ") + columns[c].name +
-                       " (expected the header paraload writes: RUN,T,X,XD,...)");
+                       " (expected the header paraload writes: RUN,T [s],X [m],XD [m/s],...)");
+        // A plotted column in another unit would be drawn against the wrong axis.
+        for (const PrintColumn& printed : kPrintColumnTable) {
+            if (printed.name != columns[c].name) continue;
+            const std::string expected = csv_column_heading(printed);
+            if (!units[found].empty() && std::string(strip(header[found])) != expected)
+                refuse(1, columns[c].name,
+                       "expected the column in the unit paraload writes, \"" + expected +
+                           "\", found \"" + std::string(strip(header[found])) + "\"");
+        }
         index[c] = found;
     }
 
@@ -122,7 +150,7 @@ std::vector<PlotData> parse_run_csv(std::string_view text, const std::string& fi
         for (std::size_t h = 1; h < fields.size(); ++h) {
             double v = 0;
             if (!parse_double(fields[h], v))
-                refuse(line_number, std::string(strip(header[h])),
+                refuse(line_number, std::string(names[h]),
                        "expected a number, found \"" + std::string(strip(fields[h])) + "\"");
         }
         for (std::size_t c = 0; c < columns.size(); ++c) {

@@ -3,7 +3,10 @@
 //
 // The first line must be a header whose first field is RUN and which names
 // at least the plotted columns (T, Z, DYPR, V, TENS, THEDEG, THEDDE, GAMDEG,
-// ALPDEG); every other line must have as many fields as the header, an
+// ALPDEG). A heading is NAME [UNIT], as paraload writes it (`TENS [N]`), or
+// the bare NAME of the header written before units were added (`TENS`); a
+// plotted column given in a unit other than paraload's is refused. Every other
+// line must have as many fields as the header, an
 // integer RUN, and a number (or `nan`, as the writer puts a non-finite
 // value) in every other column. A blank last line is allowed. Anything else is
 // refused with an InputError naming the file and the line.
