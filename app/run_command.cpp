@@ -172,7 +172,7 @@ int run_command(const RunArgs& a) {
         progress.finish();
         summaries.push_back(recorder.finish(result, wall));
 
-        write_listing(list_out, model.input, result);
+        write_listing(list_out, model.input, result, model.options.equations);
         if (csv) write_csv_rows(csv->stream(), result);
         if (!a.quiet) print_summary(std::cerr, summaries.back());
         if (a.stats) print_stats(std::cerr, run_number, result);

@@ -366,6 +366,32 @@ TEST(ListingWriter, InputEchoAsTheManualPrintsIt) {
     }
 }
 
+// FORMAT 55's "SHUTTLE ROCKET MOTOR" is the 1973 program's literal, printed
+// for any vehicle: the 1973 listing keeps it, the manual's prints a neutral
+// label in its 20 columns, and the two listings differ in that line only.
+TEST(ListingWriter, VehicleLineIsThe1973LiteralOnlyUnderThe1973Equations) {
+    const Sample s = load_sample();
+    std::ostringstream listing_1973, manual;
+    write_listing(listing_1973, sample_case(), s.result, EquationSet::listing_1973);
+    write_listing(manual, sample_case(), s.result, EquationSet::manual);
+    const auto old_lines = split(listing_1973.str(), '\n');
+    const auto new_lines = split(manual.str(), '\n');
+    ASSERT_EQ(old_lines.size(), new_lines.size());
+    std::vector<std::size_t> differing;
+    for (std::size_t i = 0; i < old_lines.size(); ++i)
+        if (old_lines[i] != new_lines[i]) differing.push_back(i);
+    ASSERT_EQ(differing.size(), 1u);
+    EXPECT_EQ(old_lines[differing[0]],
+              "         SHUTTLE ROCKET MOTOR     STANDARD EARTH ATMOSPHERE");
+    EXPECT_EQ(new_lines[differing[0]],
+              "         ATMOSPHERE               STANDARD EARTH ATMOSPHERE");
+    EXPECT_EQ(manual.str().find("ROCKET MOTOR"), std::string::npos);
+    // The default is the 1973 listing (listing_lines() drops the empty
+    // string after the last newline).
+    const std::vector<std::string> expected(old_lines.begin(), old_lines.end() - 1);
+    EXPECT_EQ(listing_lines(sample_case(), s.result), expected);
+}
+
 TEST(ListingWriter, AerodynamicPagesPadTheTablesToThe1973Size) {
     const Sample s = load_sample();
     const auto lines = listing_lines(sample_case(), s.result);

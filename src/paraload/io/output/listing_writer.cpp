@@ -157,11 +157,15 @@ void write_spring_array(Printer& p, std::string_view title, const std::vector<do
     }
 }
 
-void write_input_echo(Printer& p, const Case& c) {
-    // FORMAT 55: (/10X,'SHUTTLE ROCKET MOTOR',5X,20A4)
+void write_input_echo(Printer& p, const Case& c, EquationSet equations) {
+    // FORMAT 55: (/10X,'SHUTTLE ROCKET MOTOR',5X,20A4). The 1973 program
+    // printed its first vehicle's name for every case; the 1973 listing keeps
+    // it so that it compares line by line with an archived one, the manual's
+    // a neutral label in the same 20 columns (docs/deviations.md).
+    std::string vehicle(listing_vehicle_label(equations));
+    vehicle.resize(20, ' ');
     p.blank();
-    p.record(std::string(10, ' ') + "SHUTTLE ROCKET MOTOR" + std::string(5, ' ') +
-             text_card(c.titles.atmosphere));
+    p.record(std::string(10, ' ') + vehicle + std::string(5, ' ') + text_card(c.titles.atmosphere));
     write_schedule(p, c.titles.time_title, c.decelerator.inflation.time);
     write_schedule(p, c.titles.area_title, c.decelerator.inflation.area);
     write_spring_array(p, "SPRING CONSTANT ARRAY, KKS(8)", c.riser.spring_constant.y);
@@ -392,10 +396,15 @@ void write_blocks(Printer& p, const RunResult& result) {
 
 }  // namespace
 
-void write_listing(std::ostream& out, const Case& c, const RunResult& result) {
+std::string_view listing_vehicle_label(EquationSet equations) {
+    return equations == EquationSet::listing_1973 ? "SHUTTLE ROCKET MOTOR" : "ATMOSPHERE";
+}
+
+void write_listing(std::ostream& out, const Case& c, const RunResult& result,
+                   EquationSet equations) {
     Printer p(out);
     write_geometry_page(p, c, result.geometry);
-    write_input_echo(p, c);
+    write_input_echo(p, c, equations);
     write_aero_pages(p, c);
     write_blocks(p, result);
 }

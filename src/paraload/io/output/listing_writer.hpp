@@ -25,12 +25,21 @@
 #pragma once
 
 #include <ostream>
+#include <string_view>
 
 #include "paraload/case.hpp"
+#include "paraload/model_options.hpp"
 #include "paraload/run/run_result.hpp"
 
 namespace paraload {
 
-void write_listing(std::ostream& out, const Case& c, const RunResult& result);
+// The label before the atmosphere's description on the input-echo page
+// (FORMAT 55): the 1973 program's literal "SHUTTLE ROCKET MOTOR", printed for
+// any vehicle, under the 1973 equations (an archived listing compares line by
+// line); "ATMOSPHERE" under the manual's.
+std::string_view listing_vehicle_label(EquationSet equations);
+
+void write_listing(std::ostream& out, const Case& c, const RunResult& result,
+                   EquationSet equations = EquationSet::listing_1973);
 
 }  // namespace paraload
