@@ -94,10 +94,10 @@ struct IntegratorSettings {
 };
 
 // The recommended settings for a model: rk4 for the 1973 listing sequence
-// (lagged bridle iteration), dopri5 at rtol = atol = 1e-6 otherwise: on the
-// sample and the full descent the peak tension to 7e-9 and the ground
-// contact to 1e-10 of converged, 12 % more evaluations than the loosest
-// tolerance that stays within 0.1 % (docs/numerics.md).
+// (lagged bridle iteration), dopri5 at rtol = atol = 1e-6 otherwise: the
+// peak tension and the ground contact far inside 0.1 % of converged for a
+// few more evaluations than the loosest tolerance that stays within it
+// (measured in docs/numerics.md, "Convergence study").
 IntegratorSettings default_integrator(const ModelOptions& options);
 
 // Why these settings cannot run this model (dopri5 with the listing

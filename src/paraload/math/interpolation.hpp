@@ -46,7 +46,7 @@ struct GridCell {
     double mach_weight, alpha_weight;  // 0 on a held or 1-point axis
 };
 GridCell grid_cell(std::size_t alpha_count, const Segment& mach, const Segment& alpha);
-// Inline: a dozen instructions, called four times per body and evaluation.
+// Inline: a few operations, called four times per body and evaluation.
 inline double bilinear(const Table2D& t, const GridCell& g) {
     const double* c = t.values.data();
     // CA=(C(I,J-1)-C(I-1,J-1))*AMSL+C(I-1,J-1)+((C(I,J)-C(I-1,J))*AMSL+C(I-1,J)

@@ -1,9 +1,9 @@
 // The printed blocks' storage made resident ahead of the writes.
 //
-// A short run's blocks go into fresh memory (the sample's 282 blocks are
-// 46 pages), and on a virtual machine a page's first write costs a page
-// fault of about 15 us, about twice what making the same page resident
-// costs inside one system call (docs/numerics.md, "Start-up"). A
+// A short run's blocks go into fresh memory, and on a virtual machine a
+// page's first write costs a page fault, dearer than making the same pages
+// resident inside one system call (measured in docs/numerics.md,
+// "Start-up"). A
 // StoragePopulator asks the kernel for the next chunk of the vector's
 // capacity (madvise MADV_POPULATE_WRITE, Linux 5.14) whenever the blocks
 // come within a record of the part made resident so far: at most one chunk

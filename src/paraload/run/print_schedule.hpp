@@ -11,7 +11,7 @@
 namespace paraload::run_internal {
 
 // The printed blocks a run will make, roughly, so that their vector is
-// allocated once: regrowing it (and faulting in its new pages) cost more
+// allocated once: regrowing it (and faulting in its new pages) costs more
 // than writing them. Capped, and 0 for a case whose times make no sense.
 inline std::size_t expected_blocks(const RunControl& rc) {
     constexpr double kMost = 1 << 20;

@@ -4,8 +4,8 @@
 // two to four unknowns; it is a least-squares combination of the last few
 // residuals (Walker & Ni, SIAM J. Numer. Anal. 49, 2011), solved with Eigen.
 // For a map of dimension n that is nearly linear it converges in about
-// n + 2 evaluations of g, where plain iteration of the bridle's map
-// (contraction ~0.4 per pass) needs twenty or more.
+// n + 2 evaluations of g, where plain iteration of the bridle's map, a
+// contraction, needs many more.
 #pragma once
 
 #include <Eigen/Dense>

@@ -20,7 +20,7 @@ BridleFrame bridle_frame(const Bridle& b) {
 BridleLegs bridle_legs(const BridleFrame& f, double r1, double r2) {
     const double dl = f.span;
     // Reciprocals formed once and multiplied: the solve's passes are a
-    // chain of divisions and square roots, this saves three of each pass's.
+    // chain of divisions and square roots, each of which waits on the last.
     const double along = (r1 * r1 - r2 * r2 + dl * dl) * f.inv_two_span;
     const double h2 = r1 * r1 - along * along;
     BridleLegs g;

@@ -14,8 +14,9 @@
 namespace paraload {
 namespace {
 
-// The Newton iteration's passes before the plain one takes over (it needs
-// 3 or 4 on the sample and its descent).
+// The Newton iteration's passes before the plain one takes over: well
+// above what the Newton steps need when they converge, so that only a
+// solve that does not converge quadratically falls back.
 constexpr int kNewtonPasses = 12;
 
 // The unknowns of the converged solve: the stretch of leg 1, leg 2, and of
@@ -353,8 +354,8 @@ void finish_bridle_angles(const TetherParams& p, TetherMemory& m, const BridleLe
 // u_k + du_k is taken to first order instead of by the map when both,
 // times theta^2, are within 1 % of the tolerance: the geometry and the
 // stretch are then at least as near the fixed point as the full pass's
-// test would require of them (at the sample's peak: residuals 1.8 m, 1.2e-2,
-// 8e-7 m, the third step's theta^2 ~ 4e-9).
+// test would require of them (the residuals at the sample's peak are in
+// docs/numerics.md, "Speed").
 class NewtonSettling {
   public:
     void reset() { have_step_ = false; }
@@ -387,9 +388,9 @@ class NewtonSettling {
 // `newton` (rigid lines) each pass with both legs taut and stretching takes
 // a Newton step (stretch_newton_step.hpp; the first the linearised
 // solution, the later ones exact), and once the steps have settled the last
-// pass is their first-order update (first_order_pass()): the map evaluated
-// 2 times at a light load and 3 near the sample's peak, where the plain map
-// with Anderson needs 4 and 6. Other passes (a leg slack, elastic lines,
+// pass is their first-order update (first_order_pass()): the map is
+// evaluated fewer times than the plain map with Anderson needs (counts in
+// docs/numerics.md, "Speed"). Other passes (a leg slack, elastic lines,
 // `newton` off) take the plain map accelerated by Anderson. Returns the
 // last pass; `out` gets the passes and the flags.
 template <int N>
@@ -482,8 +483,8 @@ MapResult iterate(const SolveContext& c, TetherMemory& m, const IterationPolicy&
 template <int N>
 void solve(const TetherParams& p, const State& s, const Attitudes& att, TetherMemory& m,
            const IterationPolicy& policy, TetherSolution& out) {
-    // Every member of `out` is written below, not zeroed first (a rep stos
-    // of its ~400 bytes at every evaluation); the flags the iteration only
+    // Every member of `out` is written below, not zeroed first (a clear of
+    // the whole struct at every evaluation); the flags the iteration only
     // raises start lowered. TetherSolver.ConvergedSolveWritesEveryMember.
     out.tension_out_of_table = false;
     out.angles_pending = false;

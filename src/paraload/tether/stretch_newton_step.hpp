@@ -5,13 +5,12 @@
 // tension, eqs. 115-116) and T = K (LT - LT0) (eqs. 135-139). Its Jacobian
 // is formed here in closed form, with every dependence the map has on the
 // geometry: the riser's length, the legs' shares and K_phi (eq. 135), so
-// the steps converge quadratically (the residual at the sample's peak:
-// 1.8 m, then 1.2e-2, 8e-7, 9e-16 m after the rank-one first step below).
-// From the unstretched bridle that is 3 passes at a light load and 4 near
-// the peak (2 and 3 with the last by its first-order update,
-// converged_bridle.cpp), where the rank-one Jacobian -K h q^T (the riser's
-// length alone) at every step with Anderson acceleration took 3 and 5 and
-// the plain map 4 and 6. Hand-written: a 2 x 2 closed form is the
+// the steps converge quadratically after the rank-one first step below.
+// From the unstretched bridle that takes fewer passes than the rank-one
+// Jacobian -K h q^T (the riser's length alone) at every step with Anderson
+// acceleration, or the plain map, and fewer again with the last pass by
+// its first-order update (converged_bridle.cpp; the counts are measured in
+// docs/numerics.md, "Speed"). Hand-written: a 2 x 2 closed form is the
 // point of the solve.
 #pragma once
 
@@ -140,8 +139,7 @@ inline Eigen::Vector2d stretch_newton_step(const Eigen::Vector2d& residual,
 // Jacobian -K h q^T (the tension's dependence on the stretch through LT
 // alone), by Sherman-Morrison: the step r - K h (q . r) / (1 + K q . h),
 // i.e. the linearised solution T_lin = K (LT - LT0) / (1 + K sum q_i^2/KH_i).
-// It needs no Jacobian. The exact step lands nearer the fixed point (at
-// the sample's peak the residual after it is 3.8e-3 m against 1.2e-2), but
+// It needs no Jacobian. The exact step lands nearer the fixed point, but
 // the passes that follow are as many, so the cheaper step is kept
 // (docs/numerics.md, "Speed"). It is the fixed point's exact first-order
 // term in the riser's reach beyond its length: a start tabulated per model

@@ -75,8 +75,8 @@ struct Stop {};
 // Name -> card number, for the messages of validate_case(). A flat vector
 // in the order the cards are read, searched from the end (the last card set
 // for a name wins, as a map's assignment did): it is read only for the
-// fields a problem names, and the sample's thousand-odd fields in a
-// std::map were ~110 KB of fresh heap, ~30 page faults of a cold run
+// fields a problem names, and a std::map of a deck's thousand-odd fields
+// is a node per field of fresh heap, page faults of a cold run
 // (docs/numerics.md, "Start-up").
 class CardMap {
   public:

@@ -58,8 +58,8 @@ double power_of_ten(int n) {
 
 // The digits of printf("%.*f", decimals, magnitude) written at `out`, and
 // the end of them; nullptr where this shortcut cannot be sure of the last
-// digit (then std::to_chars decides). Hand-written because it is four times
-// faster than to_chars and the listing prints some 25 000 values a run:
+// digit (then std::to_chars decides). Hand-written because it is much
+// faster than to_chars and the listing prints tens of thousands of values:
 // magnitude * 10^decimals is computed with one rounding (10^d is exact), so
 // it is within scaled * 2^-53 of the exact product, and rounding it to an
 // integer gives the exact product's rounding unless its fraction lies
