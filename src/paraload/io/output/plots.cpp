@@ -33,71 +33,6 @@ std::string fixed(const char* fmt, double v) {
     return buffer;
 }
 
-// Text from an input (a HEADER card, a case file's header, a CSV's file
-// name) made safe to draw: valid UTF-8 (a byte that is not becomes U+FFFD)
-// with no control character but the newline (each other becomes a space), so
-// that neither gnuplot nor the SVG it writes can read it as anything but text.
-std::string printable_impl(const std::string& s) {
-    std::string out;
-    const auto byte = [&](std::size_t i) {
-        return i < s.size() ? static_cast<unsigned char>(s[i]) : 0u;
-    };
-    const auto continuation = [&](std::size_t i) { return (byte(i) & 0xC0u) == 0x80u; };
-    for (std::size_t i = 0; i < s.size();) {
-        const unsigned c = byte(i);
-        if (c < 0x80) {
-            out += (c < 0x20 && c != '\n') || c == 0x7F ? ' ' : static_cast<char>(c);
-            ++i;
-            continue;
-        }
-        // The length of a well-formed sequence starting with c (RFC 3629:
-        // no overlong forms, no surrogates, nothing above U+10FFFF), or 0.
-        std::size_t n = 0;
-        if (c >= 0xC2 && c <= 0xDF && continuation(i + 1)) {
-            n = 2;
-        } else if (c >= 0xE0 && c <= 0xEF && continuation(i + 1) && continuation(i + 2)) {
-            const unsigned c1 = byte(i + 1);
-            if ((c != 0xE0 || c1 >= 0xA0) && (c != 0xED || c1 < 0xA0)) n = 3;
-        } else if (c >= 0xF0 && c <= 0xF4 && continuation(i + 1) && continuation(i + 2) &&
-                   continuation(i + 3)) {
-            const unsigned c1 = byte(i + 1);
-            if ((c != 0xF0 || c1 >= 0x90) && (c != 0xF4 || c1 < 0x90)) n = 4;
-        }
-        if (n == 0) {
-            out += "\xEF\xBF\xBD";  // U+FFFD
-            ++i;
-        } else if (n == 2 && c == 0xC2 && byte(i + 1) < 0xA0) {
-            out += ' ';  // a C1 control character
-            i += n;
-        } else {
-            out.append(s, i, n);
-            i += n;
-        }
-    }
-    return out;
-}
-
-// Text as a gnuplot string expression that gnuplot reads as text and nothing
-// else. A single-quoted string is the only kind gnuplot substitutes nothing
-// in: no `command` (backquotes run a shell command anywhere else on a line,
-// double-quoted strings included), no @macro, no backslash escape; a ' is
-// written ''. A newline would end the command, so each line is its own
-// single-quoted string, joined by the double-quoted "\n". The terminals are
-// noenhanced, so { } ^ _ @ & are drawn as they are.
-std::string gp_text(const std::string& text) {
-    const std::string s = printable_impl(text);
-    std::string out = "'";
-    for (char c : s) {
-        if (c == '\'')
-            out += "''";
-        else if (c == '\n')
-            out += "' . \"\\n\" . '";
-        else
-            out += c;
-    }
-    return out + "'";
-}
-
 void write_file(const fs::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
@@ -154,8 +89,8 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
          ".png. To restyle, edit this file and rerun it from its directory:\n";
     s += "#   gnuplot " + f.stem + ".gp\n";
     s += "set encoding utf8\n";
-    s += "datafile = " + gp_text(dat) + "\n";
-    s += "page_title = " + gp_text(title) + "\n";
+    s += "datafile = " + gnuplot_string(dat) + "\n";
+    s += "page_title = " + gnuplot_string(title) + "\n";
     s += "t_min = " + shortest(t0) + "\nt_max = " + shortest(t1) + "\n";
     double peak = 0, peak_t = 0;
     if (f.mark_peak) {
@@ -174,8 +109,8 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
         }
         s += "peak_N = " + shortest(peak) + "\npeak_t = " + shortest(peak_t) + "\n";
         s += "peak_text = " +
-             gp_text(fixed("peak %.0f N", peak) + fixed(" at T = %.3f s", peak_t) +
-                     (d.peak_tension ? " (over every step)" : "")) +
+             gnuplot_string(fixed("peak %.0f N", peak) + fixed(" at T = %.3f s", peak_t) +
+                            (d.peak_tension ? " (over every step)" : "")) +
              "\n";
         s += "$peak << EOD\n" + shortest(peak_t) + " " + shortest(peak) + "\nEOD\n";
     }
@@ -189,11 +124,11 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
     s += "    set terminal svg size " + std::to_string(o.png_width) + "," +
          std::to_string(f.height) +
          " dynamic noenhanced font \"Helvetica,14\" background rgb \"white\"\n";
-    s += "    set output " + gp_text(f.stem + ".svg") + "\n";
+    s += "    set output " + gnuplot_string(f.stem + ".svg") + "\n";
     s += "  } else {\n";
     s += "    set terminal pngcairo size " + std::to_string(o.png_width) + "," +
          std::to_string(f.height) + " noenhanced font \"Helvetica,12\" background rgb \"white\"\n";
-    s += "    set output " + gp_text(f.stem + ".png") + "\n";
+    s += "    set output " + gnuplot_string(f.stem + ".png") + "\n";
     s += "  }\n";
     s += "  reset\n";
     s += "  set multiplot title page_title font \",15\"\n";
@@ -210,7 +145,7 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
         s += "  # panel " + std::to_string(p + 1) + ": " + panel.label + "\n";
         s += "  set tmargin at screen " + fixed("%.4f", ptop) + "\n";
         s += "  set bmargin at screen " + fixed("%.4f", pbottom) + "\n";
-        s += "  set label 10 " + gp_text(panel.label) + " at screen 0.035, screen " +
+        s += "  set label 10 " + gnuplot_string(panel.label) + " at screen 0.035, screen " +
              fixed("%.4f", 0.5 * (ptop + pbottom)) + " center rotate by 90\n";
         // A tension is never negative: start its axis at zero.
         s += tension ? "  set yrange [0:*]\n" : "  set yrange [*:*]\n";
@@ -289,12 +224,70 @@ void run_gnuplot(const PlotOptions& o, const fs::path& dir, const std::string& s
 
 }  // namespace
 
-std::string printable_text(const std::string& text) {
-    return printable_impl(text);
+// Text from an input (a HEADER card, a case file's header, a CSV's file
+// name) made safe to draw: valid UTF-8 (a byte that is not becomes U+FFFD)
+// with no control character but the newline (each other becomes a space), so
+// that neither gnuplot nor the SVG it writes can read it as anything but text.
+// Hand-written: a few lines, which no library the core links offers.
+std::string printable_text(const std::string& s) {
+    std::string out;
+    const auto byte = [&](std::size_t i) {
+        return i < s.size() ? static_cast<unsigned char>(s[i]) : 0u;
+    };
+    const auto continuation = [&](std::size_t i) { return (byte(i) & 0xC0u) == 0x80u; };
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned c = byte(i);
+        if (c < 0x80) {
+            out += (c < 0x20 && c != '\n') || c == 0x7F ? ' ' : static_cast<char>(c);
+            ++i;
+            continue;
+        }
+        // The length of a well-formed sequence starting with c (RFC 3629:
+        // no overlong forms, no surrogates, nothing above U+10FFFF), or 0.
+        std::size_t n = 0;
+        if (c >= 0xC2 && c <= 0xDF && continuation(i + 1)) {
+            n = 2;
+        } else if (c >= 0xE0 && c <= 0xEF && continuation(i + 1) && continuation(i + 2)) {
+            const unsigned c1 = byte(i + 1);
+            if ((c != 0xE0 || c1 >= 0xA0) && (c != 0xED || c1 < 0xA0)) n = 3;
+        } else if (c >= 0xF0 && c <= 0xF4 && continuation(i + 1) && continuation(i + 2) &&
+                   continuation(i + 3)) {
+            const unsigned c1 = byte(i + 1);
+            if ((c != 0xF0 || c1 >= 0x90) && (c != 0xF4 || c1 < 0x90)) n = 4;
+        }
+        if (n == 0) {
+            out += "\xEF\xBF\xBD";  // U+FFFD
+            ++i;
+        } else if (n == 2 && c == 0xC2 && byte(i + 1) < 0xA0) {
+            out += ' ';  // a C1 control character
+            i += n;
+        } else {
+            out.append(s, i, n);
+            i += n;
+        }
+    }
+    return out;
 }
 
+// Text as a gnuplot string expression that gnuplot reads as text and nothing
+// else. A single-quoted string is the only kind gnuplot substitutes nothing
+// in: no `command` (backquotes run a shell command anywhere else on a line,
+// double-quoted strings included), no @macro, no backslash escape; a ' is
+// written ''. A newline would end the command, so each line is its own
+// single-quoted string, joined by the double-quoted "\n". The terminals are
+// noenhanced, so { } ^ _ @ & are drawn as they are.
 std::string gnuplot_string(const std::string& text) {
-    return gp_text(text);
+    const std::string s = printable_text(text);
+    std::string out = "'";
+    for (char c : s) {
+        if (c == '\'')
+            out += "''";
+        else if (c == '\n')
+            out += "' . \"\\n\" . '";
+        else
+            out += c;
+    }
+    return out + "'";
 }
 
 const std::vector<PlotColumn>& plot_columns() {
@@ -355,7 +348,7 @@ std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
     std::string dat = "# paraload plot data, run " + std::to_string(d.run_number);
     if (!d.title.empty()) {
         // One comment line: the title's line breaks become " / ".
-        std::string title = printable_impl(d.title);
+        std::string title = printable_text(d.title);
         for (std::size_t at; (at = title.find('\n')) != std::string::npos;)
             title.replace(at, 1, " / ");
         dat += ": " + title;
