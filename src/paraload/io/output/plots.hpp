@@ -15,7 +15,10 @@
 // The scripts name the data file and the images relative to DIR. The title
 // is text from an input (a HEADER card, a case file's header, a CSV's file
 // name): it reaches gnuplot only as gnuplot_string(), never as commands, and
-// gnuplot is run without a shell.
+// gnuplot is run without a shell. The file names in the scripts are
+// paraload's own (runN.dat, runN_*.svg/png), never an input's: gnuplot
+// reads a data file named "<cmd" from a command and pipes output named
+// "|cmd" into one.
 #pragma once
 
 #include <optional>
