@@ -103,7 +103,7 @@ TEST_F(PlotInjection, CaseFileHeader) {
     text.replace(at + 1, end - at - 1,
                  "header = \"A `touch pwned_case_bq` B \\\" . system(\\\"touch pwned_case_dq\\\") "
                  ". \\\" C ' . system('touch pwned_case_sq') . ' D \\\\' . "
-                 "system(\\\"touch pwned_case_bs\\\") . ' @x {/Symbol a}\"");
+                 "system(\\\"touch pwned_case_bs\\\") . ' $(touch pwned_case_sh) @x {/Symbol a}\"");
     std::ofstream(dir_ / "case.toml") << text;
     ASSERT_EQ(
         paraload({"run", "case.toml", "--quiet", "--listing", "case.lst", "--plots", "plots"}), 0)
@@ -111,6 +111,29 @@ TEST_F(PlotInjection, CaseFileHeader) {
     expect_plots_and_no_command(dir_ / "plots");
     EXPECT_NE(slurp(dir_ / "plots" / "run1_figure10.svg").find("A `touch pwned_case_bq` B"),
               std::string::npos);
+}
+
+// Line breaks in the header (TOML "\n"): a newline would end a gnuplot
+// command, so that the next line ran as one (`!cmd` runs a shell command).
+// Either the case is refused as input or the header is drawn as text.
+TEST_F(PlotInjection, CaseFileHeaderWithLineBreaks) {
+    std::string text = slurp(kExamples / "sample.toml");
+    const std::size_t at = text.find("\nheader = ");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t end = text.find('\n', at + 1);
+    text.replace(at + 1, end - at - 1,
+                 "header = \"first\\n!touch pwned_nl_shell\\nprint system(\\\"touch "
+                 "pwned_nl_system\\\")\\r\\n\\\\\\n!touch pwned_nl_continued\"");
+    std::ofstream(dir_ / "case.toml") << text;
+    const int status =
+        paraload({"run", "case.toml", "--quiet", "--listing", "case.lst", "--plots", "plots"});
+    if (status != 0) {
+        EXPECT_EQ(status, 1) << err_;
+        EXPECT_FALSE(fs::exists(dir_ / "plots" / "run1_figure10.gp"));
+        EXPECT_EQ(markers(), std::vector<std::string>{});
+        return;
+    }
+    expect_plots_and_no_command(dir_ / "plots");
 }
 
 // The deck's HEADER card (columns 1-80).
