@@ -221,6 +221,7 @@ TEST(Plots, GnuplotStringReadsBackAsTheTextAndRunsNothing) {
     ASSERT_EQ(rerun_gnuplot(dir, "strings.gp"), 0) << script;
     EXPECT_EQ(slurp(dir / "printed.txt"), expected) << script;
     EXPECT_EQ(markers_in(dir), std::vector<std::string>{}) << script;
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
 // A title (HEADER card, case file header, CSV file name) is text, never
@@ -256,6 +257,7 @@ TEST(Plots, TitlesNeverReachGnuplotsCommandLanguage) {
             << title;
         EXPECT_EQ(rerun_gnuplot(dir, "run1_figure10.gp"), 0) << title;
         EXPECT_EQ(markers_in(dir), std::vector<std::string>{}) << "re-run: " << title;
+        if (!::testing::Test::HasFailure()) fs::remove_all(dir);
     }
 }
 
