@@ -64,10 +64,20 @@ find_package(nlohmann_json REQUIRED)
 # The library: physics, run control and file formats. No part of the physics
 # does I/O; io/ holds the readers and writers.
 file(GLOB_RECURSE PARALOAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/paraload/*.cpp)
+# [study] src/paraload/study/ is its own library (below), not part of the core.
+list(FILTER PARALOAD_SOURCES EXCLUDE REGEX "/src/paraload/study/")
 add_library(paraload_core STATIC ${PARALOAD_SOURCES})
 target_include_directories(paraload_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers paraload_toml
                       nlohmann_json::nlohmann_json)
+
+# [study] Dispersion studies (docs/dispersion.md): sampling, statistics and
+# the SQLite study store. The only target that links SQLite.
+find_package(SQLite3 REQUIRED)
+file(GLOB_RECURSE PARALOAD_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/paraload/study/*.cpp)
+add_library(paraload_study STATIC ${PARALOAD_STUDY_SOURCES})
+target_link_libraries(paraload_study PUBLIC paraload_core PRIVATE SQLite::SQLite3)
+# [/study]
 
 # The command line; the sample deck is built in, for `paraload run` alone.
 file(READ ${CMAKE_SOURCE_DIR}/examples/sample.deck PARALOAD_DEFAULT_DECK)

@@ -9,6 +9,10 @@ foreach(tier unit invariants validation)
   if(${tier}_sources)
     add_executable(${tier}_tests ${${tier}_sources})
     target_link_libraries(${tier}_tests PRIVATE paraload_core GTest::gtest_main)
+    # [study] the unit tests cover src/paraload/study/ too.
+    if(tier STREQUAL "unit")
+      target_link_libraries(${tier}_tests PRIVATE paraload_study)
+    endif()
     target_compile_definitions(${tier}_tests PRIVATE
       PARALOAD_TEST_DATA="${PARALOAD_TEST_DATA}"
       PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>")

@@ -1,0 +1,536 @@
+#include "paraload/study/dispersions.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "paraload/io/case/toml_library.hpp"
+
+namespace paraload::study {
+
+namespace {
+
+std::string number(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+int line_of(const toml::node& n) {
+    return static_cast<int>(n.source().begin.line);
+}
+
+std::string describe(const toml::node& n) {
+    if (const auto* s = n.as_string()) {
+        std::string q(s->get().substr(0, 60));
+        return "the string \"" + q + (s->get().size() > 60 ? "...\"" : "\"");
+    }
+    if (const auto* i = n.as_integer()) return "the integer " + std::to_string(i->get());
+    if (const auto* f = n.as_floating_point()) return "the number " + number(f->get());
+    if (const auto* b = n.as_boolean())
+        return std::string("the boolean ") + (b->get() ? "true" : "false");
+    if (n.is_array()) return "an array";
+    if (n.is_table()) return "a table";
+    return "a date or time";
+}
+
+std::optional<double> number_of(const toml::node& n) {
+    if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+    if (const auto* f = n.as_floating_point()) return f->get();
+    return std::nullopt;
+}
+
+const std::vector<std::pair<std::string_view, DistributionKind>> kinds = {
+    {"normal", DistributionKind::normal},
+    {"truncated_normal", DistributionKind::truncated_normal},
+    {"uniform", DistributionKind::uniform},
+    {"lognormal", DistributionKind::lognormal},
+    {"triangular", DistributionKind::triangular},
+    {"choice", DistributionKind::choice},
+};
+
+// The parameters each distribution takes (beyond distribution and apply),
+// and which of them are required.
+struct Keys {
+    std::vector<std::string_view> allowed, required;
+};
+Keys keys_of(DistributionKind k) {
+    switch (k) {
+        case DistributionKind::normal:
+            return {{"mean", "sigma"}, {"sigma"}};
+        case DistributionKind::truncated_normal:
+            return {{"mean", "sigma", "lower", "upper"}, {"sigma", "lower", "upper"}};
+        case DistributionKind::uniform:
+            return {{"lower", "upper"}, {"lower", "upper"}};
+        case DistributionKind::lognormal:
+            return {{"median", "log_sigma"}, {"log_sigma"}};
+        case DistributionKind::triangular:
+            return {{"lower", "mode", "upper"}, {"lower", "upper"}};
+        case DistributionKind::choice:
+            return {{"values", "weights"}, {"values"}};
+    }
+    return {};
+}
+
+std::string list(const std::vector<std::string_view>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i) s += i + 1 == v.size() ? " or " : ", ";
+        s += v[i];
+    }
+    return s;
+}
+
+class Reader {
+  public:
+    Reader(std::string file, const CaseInputs& schema) : file_(std::move(file)), schema_(schema) {}
+
+    Dispersions read(const toml::table& root) {
+        Dispersions d;
+        const toml::node* top = root.get("dispersions");
+        if (!top) return d;
+        const toml::table* table = top->as_table();
+        if (!table) {
+            add(line_of(*top), "dispersions", "expected a table, found " + describe(*top));
+            finish();
+            return d;
+        }
+        const toml::node* correlation = nullptr;
+        for (const auto& [key, node] : *table) {
+            const std::string k(key.str());
+            if (k == "seed") {
+                const auto* i = node.as_integer();
+                if (!i || i->get() < 0)
+                    add(line_of(node), "dispersions.seed",
+                        "expected an integer >= 0, found " + describe(node));
+                else
+                    d.seed = static_cast<std::uint64_t>(i->get());
+            } else if (k == "sampling") {
+                const auto* s = node.as_string();
+                const auto sampling = s ? sampling_from_name(s->get()) : std::nullopt;
+                if (!sampling)
+                    add(line_of(node), "dispersions.sampling",
+                        "expected \"mc\" or \"lhs\", found " + describe(node));
+                else
+                    d.sampling = sampling;
+            } else if (k == "correlation") {
+                correlation = &node;
+            } else {
+                entry(k, node, d);
+            }
+        }
+        // toml++ iterates a table by key; the study's input order (which
+        // keys the random numbers) is the file's.
+        std::stable_sort(d.inputs.begin(), d.inputs.end(),
+                         [](const auto& a, const auto& b) { return a.line < b.line; });
+        if (correlation) d.correlation = read_correlation(*correlation, d);
+        finish();
+        return d;
+    }
+
+  private:
+    // An input, or a table on the way to one ([dispersions.initial.velocity]).
+    void entry(const std::string& path, const toml::node& node, Dispersions& d) {
+        const std::string field = "dispersions." + path;
+        const toml::table* t = node.as_table();
+        if (!t) {
+            add(line_of(node), field,
+                "expected a table with a distribution (such as { distribution = \"normal\", "
+                "sigma = ... }), found " +
+                    describe(node));
+            return;
+        }
+        if (!t->contains("distribution")) {
+            bool any = false;
+            for (const auto& [key, child] : *t) {
+                if (child.is_table()) {
+                    any = true;
+                    entry(path + "." + std::string(key.str()), child, d);
+                } else {
+                    add(line_of(child), field + "." + std::string(key.str()),
+                        "unknown key: " + field +
+                            " has no distribution, so it is not an input's dispersion");
+                }
+            }
+            if (!any && t->empty())
+                add(line_of(node), field, "expected a distribution, found an empty table");
+            return;
+        }
+        input(path, *t, d);
+    }
+
+    void input(const std::string& path, const toml::table& t, Dispersions& d) {
+        const std::string field = "dispersions." + path;
+        const int line = line_of(t);
+        const auto info = schema_.describe(path);
+        if (!info) {
+            add(line, field,
+                "expected the path of an input, found \"" + path +
+                    "\", which is none (paraload schema lists them)");
+            return;
+        }
+        for (const auto& other : d.inputs)
+            if (other.path == path) {
+                add(line, field,
+                    "expected each input dispersed once, found it dispersed also at line " +
+                        std::to_string(other.line));
+                return;
+            }
+        DispersedInput in;
+        in.path = path;
+        in.line = line;
+
+        // distribution
+        const toml::node& dist = *t.get("distribution");
+        const auto* dist_name = dist.as_string();
+        const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) {
+            return dist_name && k.first == dist_name->get();
+        });
+        if (kind == kinds.end()) {
+            std::vector<std::string_view> names;
+            for (const auto& k : kinds) names.push_back(k.first);
+            add(line_of(dist), field + ".distribution",
+                "expected " + list(names) + ", found " + describe(dist));
+            return;
+        }
+        in.distribution.kind = kind->second;
+
+        // apply
+        if (const toml::node* a = t.get("apply")) {
+            const auto* s = a->as_string();
+            const std::string v = s ? s->get() : "";
+            if (v == "absolute")
+                in.application = Application::absolute;
+            else if (v == "relative")
+                in.application = Application::relative;
+            else if (v == "factor")
+                in.application = Application::factor;
+            else {
+                add(line_of(*a), field + ".apply",
+                    "expected \"absolute\", \"relative\" or \"factor\", found " + describe(*a));
+                return;
+            }
+        }
+        if (info->is_table && in.application != Application::factor) {
+            add(line, field,
+                "expected apply = \"factor\" for a table (" + path +
+                    " is a table; a factor multiplies every value), found apply = \"" +
+                    std::string(application_name(in.application)) + "\"");
+            return;
+        }
+        if (in.application == Application::relative &&
+            kind->second == DistributionKind::lognormal) {
+            add(line_of(dist), field + ".distribution",
+                "expected a lognormal with apply = \"factor\" or \"absolute\", found apply = "
+                "\"relative\" (nominal * (1 + q) of a lognormal q is not lognormal)");
+            return;
+        }
+        in.nominal = in.application == Application::factor ? 1.0 : info->nominal;
+
+        // the parameters
+        const Keys keys = keys_of(kind->second);
+        bool ok = true;
+        for (const auto& [key, node] : t) {
+            const std::string k(key.str());
+            if (k == "distribution" || k == "apply") continue;
+            if (std::find(keys.allowed.begin(), keys.allowed.end(), k) == keys.allowed.end()) {
+                add(line_of(node), field + "." + k,
+                    "unknown key for a " + std::string(kind->first) + " distribution, expected " +
+                        list(keys.allowed));
+                ok = false;
+            }
+        }
+        for (const auto& k : keys.required)
+            if (!t.contains(k)) {
+                add(line, field + "." + std::string(k),
+                    "expected " + std::string(k) + " for a " + std::string(kind->first) +
+                        " distribution, found no value (the key is required)");
+                ok = false;
+            }
+        if (!ok) return;
+
+        const double centre = in.application == Application::absolute   ? info->nominal
+                              : in.application == Application::relative ? 0.0
+                                                                        : 1.0;
+        Distribution& q = in.distribution;
+        q.mean = q.mode = q.median = centre;
+        const auto param = [&](std::string_view k, double& out) {
+            if (const toml::node* n = t.get(k)) {
+                const auto v = k == "log_sigma" ? pure_number(*n, field + "." + std::string(k))
+                                                : parameter(*n, field + "." + std::string(k),
+                                                            in.application, info->dimension);
+                if (!v) return false;
+                out = *v;
+            }
+            return true;
+        };
+        ok = param("mean", q.mean) && param("sigma", q.sigma) && param("lower", q.lower) &&
+             param("upper", q.upper) && param("mode", q.mode) && param("median", q.median) &&
+             param("log_sigma", q.log_sigma);
+        if (!ok) return;
+        if (!read_list(t, "values", field, in.application, info->dimension, q.values) ||
+            !read_list(t, "weights", field, Application::factor, Dimension::dimensionless,
+                       q.weights))
+            return;
+        if (kind->second == DistributionKind::triangular && !t.contains("mode")) {
+            // The nominal as the mode only when it lies between the bounds.
+            if (!(q.lower <= q.mode && q.mode <= q.upper)) {
+                add(line, field + ".mode",
+                    "expected a mode between lower and upper (the default, the nominal " +
+                        number(q.mode) + ", is not), found no value");
+                return;
+            }
+        }
+        if (const std::string p = q.problem(); !p.empty()) {
+            add(line, field, p);
+            return;
+        }
+        if (in.application != Application::factor && !plausible(in, *info, field)) return;
+        d.inputs.push_back(std::move(in));
+    }
+
+    // Bounded distributions: their bounds, as values of the input, within
+    // its plausible range; unbounded ones: the mean or median.
+    bool plausible(const DispersedInput& in, const InputInfo& info, const std::string& field) {
+        if (!info.minimum && !info.maximum) return true;
+        const Distribution& q = in.distribution;
+        std::vector<std::pair<std::string, double>> ends;
+        switch (q.kind) {
+            case DistributionKind::normal:
+                ends = {{"mean", q.mean}};
+                break;
+            case DistributionKind::lognormal:
+                ends = {{"median", q.median}};
+                break;
+            case DistributionKind::truncated_normal:
+            case DistributionKind::uniform:
+            case DistributionKind::triangular:
+                ends = {{"lower", q.lower}, {"upper", q.upper}};
+                break;
+            case DistributionKind::choice:
+                for (double v : q.values) ends.push_back({"values", v});
+                break;
+        }
+        const double lo = info.minimum.value_or(-HUGE_VAL), hi = info.maximum.value_or(HUGE_VAL);
+        for (const auto& [name, v] : ends) {
+            const double value = apply(in.application, in.nominal, v);
+            if (value < lo || value > hi) {
+                add(in.line, field + "." + name,
+                    "expected a value within the input's plausible range [" + number(lo) + ", " +
+                        number(hi) + "] " + std::string(si_unit(info.dimension)) + ", found " +
+                        number(value) + " " + std::string(si_unit(info.dimension)));
+                return false;
+            }
+        }
+        return true;
+    }
+
+    std::optional<double> pure_number(const toml::node& n, const std::string& field) {
+        const auto v = number_of(n);
+        if (!v || !std::isfinite(*v)) {
+            add(line_of(n), field, "expected a number, found " + describe(n));
+            return std::nullopt;
+        }
+        return v;
+    }
+
+    // A parameter in the units of q: the input's (absolute), a fraction or
+    // "N %" (relative), a number (factor).
+    std::optional<double> parameter(const toml::node& n, const std::string& field, Application a,
+                                    Dimension dimension) {
+        if (a == Application::factor) return pure_number(n, field);
+        if (a == Application::relative) {
+            if (const auto v = number_of(n); v && std::isfinite(*v)) return v;
+            if (const auto* s = n.as_string()) {
+                std::string_view text = s->get();
+                while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+                if (!text.empty() && text.back() == '%') {
+                    text.remove_suffix(1);
+                    while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+                    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+                    double v = 0;
+                    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+                    if (r.ec == std::errc() && r.ptr == text.data() + text.size() &&
+                        std::isfinite(v))
+                        return v / 100;
+                }
+            }
+            add(line_of(n), field,
+                "expected a fraction of the nominal (such as 0.03 or \"3 %\"), found " +
+                    describe(n));
+            return std::nullopt;
+        }
+        if (const auto v = number_of(n); v && std::isfinite(*v)) return v;
+        if (const auto* s = n.as_string()) {
+            const QuantityResult q = parse_quantity(s->get(), dimension);
+            if (q.si) return q.si;
+            add(line_of(n), field, q.error);
+            return std::nullopt;
+        }
+        add(line_of(n), field, expected_quantity(dimension) + ", found " + describe(n));
+        return std::nullopt;
+    }
+
+    bool read_list(const toml::table& t, std::string_view key, const std::string& field,
+                   Application a, Dimension dimension, std::vector<double>& out) {
+        const toml::node* n = t.get(key);
+        if (!n) return true;
+        const std::string at = field + "." + std::string(key);
+        const auto* array = n->as_array();
+        if (!array || array->empty()) {
+            add(line_of(*n), at, "expected a non-empty array, found " + describe(*n));
+            return false;
+        }
+        for (std::size_t i = 0; i < array->size(); ++i) {
+            const auto v =
+                parameter(*array->get(i), at + "[" + std::to_string(i + 1) + "]", a, dimension);
+            if (!v) return false;
+            out.push_back(*v);
+        }
+        return true;
+    }
+
+    std::optional<Correlation> read_correlation(const toml::node& node, const Dispersions& d) {
+        const std::string field = "dispersions.correlation";
+        const auto* t = node.as_table();
+        if (!t) {
+            add(line_of(node), field,
+                "expected a table with inputs and matrix, found " + describe(node));
+            return std::nullopt;
+        }
+        for (const auto& [key, child] : *t)
+            if (key.str() != "inputs" && key.str() != "matrix")
+                add(line_of(child), field + "." + std::string(key.str()),
+                    "unknown key, expected inputs or matrix");
+        const toml::node* inputs = t->get("inputs");
+        const toml::node* matrix = t->get("matrix");
+        if (!inputs || !matrix) {
+            add(line_of(node), field + (inputs ? ".matrix" : ".inputs"),
+                "expected a value, found none (the key is required)");
+            return std::nullopt;
+        }
+        Correlation c;
+        const auto* names = inputs->as_array();
+        if (!names || names->size() < 2) {
+            add(line_of(*inputs), field + ".inputs",
+                "expected an array of at least two dispersed inputs' paths, found " +
+                    describe(*inputs));
+            return std::nullopt;
+        }
+        for (std::size_t i = 0; i < names->size(); ++i) {
+            const std::string at = field + ".inputs[" + std::to_string(i + 1) + "]";
+            const auto* s = names->get(i)->as_string();
+            const auto it = s ? std::find_if(d.inputs.begin(), d.inputs.end(),
+                                             [&](const auto& in) { return in.path == s->get(); })
+                              : d.inputs.end();
+            if (it == d.inputs.end()) {
+                add(line_of(*names->get(i)), at,
+                    "expected the path of an input dispersed in [dispersions], found " +
+                        describe(*names->get(i)));
+                return std::nullopt;
+            }
+            const auto index = static_cast<std::size_t>(it - d.inputs.begin());
+            if (std::find(c.inputs.begin(), c.inputs.end(), index) != c.inputs.end()) {
+                add(line_of(*names->get(i)), at,
+                    "expected each input once, found " + s->get() + " twice");
+                return std::nullopt;
+            }
+            c.inputs.push_back(index);
+        }
+        const auto k = static_cast<Eigen::Index>(c.inputs.size());
+        const auto* rows = matrix->as_array();
+        if (!rows || static_cast<Eigen::Index>(rows->size()) != k) {
+            add(line_of(*matrix), field + ".matrix",
+                "expected " + std::to_string(k) + " rows (one per input), found " +
+                    (rows ? std::to_string(rows->size()) + " rows" : describe(*matrix)));
+            return std::nullopt;
+        }
+        c.rank_correlation.resize(k, k);
+        for (Eigen::Index i = 0; i < k; ++i) {
+            const toml::node& r = *rows->get(static_cast<std::size_t>(i));
+            const std::string at = field + ".matrix[" + std::to_string(i + 1) + "]";
+            const auto* row = r.as_array();
+            if (!row || static_cast<Eigen::Index>(row->size()) != k) {
+                add(line_of(r), at,
+                    "expected a row of " + std::to_string(k) + " numbers, found " +
+                        (row ? std::to_string(row->size()) + " values" : describe(r)));
+                return std::nullopt;
+            }
+            for (Eigen::Index j = 0; j < k; ++j) {
+                const auto v = pure_number(*row->get(static_cast<std::size_t>(j)),
+                                           at + "[" + std::to_string(j + 1) + "]");
+                if (!v) return std::nullopt;
+                c.rank_correlation(i, j) = *v;
+            }
+        }
+        if (const std::string p = correlation_problem(c.rank_correlation); !p.empty()) {
+            add(line_of(*matrix), field + ".matrix", p);
+            return std::nullopt;
+        }
+        return c;
+    }
+
+    void add(int line, std::string field, std::string message) {
+        problems_.push_back(
+            {line, InputProblem{file_, line > 0 ? "line " + std::to_string(line) : "",
+                                std::move(field), std::move(message)}});
+    }
+
+    void finish() {
+        if (problems_.empty()) return;
+        std::stable_sort(problems_.begin(), problems_.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::vector<InputProblem> out;
+        for (auto& p : problems_) out.push_back(std::move(p.second));
+        throw InputError(std::move(out));
+    }
+
+    std::string file_;
+    const CaseInputs& schema_;
+    std::vector<std::pair<int, InputProblem>> problems_;
+};
+
+}  // namespace
+
+Dispersions read_dispersions(std::string_view toml_text, const std::string& file,
+                             const CaseInputs& schema) {
+    toml::table root;
+    try {
+        root = toml::parse(toml_text, file);
+    } catch (const toml::parse_error& e) {
+        const int line = static_cast<int>(e.source().begin.line);
+        throw InputError(
+            {InputProblem{file, line > 0 ? "line " + std::to_string(line) : "", "",
+                          "expected TOML, found a syntax error: " + std::string(e.description())}});
+    }
+    return Reader(file, schema).read(root);
+}
+
+DispersionSampler::DispersionSampler(const Dispersions& d, std::uint64_t seed,
+                                     std::uint64_t case_count, Sampling sampling)
+    : dispersions_(d), sampler_(seed, case_count, d.inputs.size(), sampling, d.correlation) {}
+
+std::vector<double> DispersionSampler::values(std::uint64_t case_index) const {
+    std::vector<double> u(dispersions_.inputs.size());
+    sampler_.uniforms(case_index, u);
+    for (std::size_t j = 0; j < u.size(); ++j) {
+        const auto& in = dispersions_.inputs[j];
+        u[j] = apply(in.application, in.nominal, in.distribution.quantile(u[j]));
+    }
+    return u;
+}
+
+void apply_values(const Dispersions& d, std::span<const double> values, CaseInputs& target) {
+    if (values.size() != d.inputs.size()) throw std::invalid_argument("wrong number of values");
+    for (std::size_t j = 0; j < values.size(); ++j) {
+        if (d.inputs[j].application == Application::factor)
+            target.scale(d.inputs[j].path, values[j]);
+        else
+            target.set(d.inputs[j].path, values[j]);
+    }
+}
+
+}  // namespace paraload::study

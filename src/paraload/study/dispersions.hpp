@@ -1,0 +1,110 @@
+// The [dispersions] table of a case file: which inputs a study draws, from
+// what, and how they are correlated.
+//
+//   [dispersions]
+//   seed = 42                      # optional; the command line's --seed wins
+//   sampling = "lhs"               # "mc" or "lhs", optional
+//
+//   [dispersions."initial.velocity"]       # an input by its schema path
+//   distribution = "normal"
+//   sigma = "2 m/s"                        # mean defaults to the nominal
+//
+//   [dispersions."decelerator.mass"]
+//   distribution = "uniform"
+//   apply = "relative"                     # value = nominal * (1 + q)
+//   lower = "-3 %"
+//   upper = "3 %"
+//
+//   [dispersions."decelerator.inflation.area"]   # a whole table
+//   apply = "factor"                       # every value times q
+//   distribution = "truncated_normal"
+//   sigma = 0.02                           # mean defaults to 1
+//   lower = 0.95
+//   upper = 1.05
+//
+//   [dispersions.correlation]              # Spearman rank correlations
+//   inputs = ["initial.velocity", "decelerator.mass"]
+//   matrix = [[1, 0.3], [0.3, 1]]
+//
+// A path may be written quoted or as nested tables ([dispersions.initial.
+// velocity] is the same input). Parameters of an absolute dispersion carry
+// the input's units as everywhere in the case file; relative ones are
+// fractions or "N %"; factors and log_sigma are pure numbers. docs/
+// dispersion.md lists each distribution's keys.
+//
+// The schema is not this library's: the study sees it through CaseInputs,
+// which the schema's get_input / set_input / scale_input implement.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "paraload/io/input_error.hpp"
+#include "paraload/io/units.hpp"
+#include "paraload/study/distribution.hpp"
+#include "paraload/study/sampling.hpp"
+
+namespace paraload::study {
+
+struct InputInfo {
+    Dimension dimension = Dimension::dimensionless;
+    double nominal = 0;                      // SI; unused for a table
+    bool is_table = false;                   // a table can only be dispersed by a factor
+    std::optional<double> minimum, maximum;  // the plausible range, SI
+};
+
+// What a study needs of the input schema, for one case.
+class CaseInputs {
+  public:
+    virtual ~CaseInputs() = default;
+    // The input at `path`, or nullopt when the schema has none.
+    virtual std::optional<InputInfo> describe(std::string_view path) const = 0;
+    // Sets a scalar input to `si`.
+    virtual void set(std::string_view path, double si) = 0;
+    // Multiplies every value of a table by `factor`.
+    virtual void scale(std::string_view path, double factor) = 0;
+};
+
+struct DispersedInput {
+    std::string path;
+    Application application = Application::absolute;
+    Distribution distribution;  // of q, in SI, fractions or factors
+    double nominal = 0;         // SI; 1 for a factor
+    int line = 0;
+};
+
+struct Dispersions {
+    std::vector<DispersedInput> inputs;  // in the file's order
+    std::optional<Correlation> correlation;
+    std::optional<std::uint64_t> seed;
+    std::optional<Sampling> sampling;
+};
+
+// Reads the [dispersions] table of the case file's TOML text (none: no
+// inputs). Throws InputError with every problem found, each as
+// `FILE:line N:field dispersions.PATH.KEY: expected ..., found ...`.
+Dispersions read_dispersions(std::string_view toml_text, const std::string& file,
+                             const CaseInputs& schema);
+
+// Case i's input values (SI, or the factor), in Dispersions::inputs' order.
+class DispersionSampler {
+  public:
+    DispersionSampler(const Dispersions& dispersions, std::uint64_t seed, std::uint64_t case_count,
+                      Sampling sampling);
+    std::vector<double> values(std::uint64_t case_index) const;
+    const Dispersions& dispersions() const { return dispersions_; }
+
+  private:
+    Dispersions dispersions_;
+    Sampler sampler_;
+};
+
+// Applies case values to a case: set() for scalars, scale() for factors.
+void apply_values(const Dispersions& dispersions, std::span<const double> values,
+                  CaseInputs& target);
+
+}  // namespace paraload::study

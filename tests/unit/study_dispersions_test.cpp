@@ -1,0 +1,264 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "paraload/study/dispersions.hpp"
+#include "paraload/study/statistics.hpp"
+
+using namespace paraload;
+using namespace paraload::study;
+
+namespace {
+
+// A stand-in for the input schema (src/paraload/input/ after the library
+// redesign): a few inputs with dimensions, nominals and plausible ranges.
+class FakeSchema : public CaseInputs {
+  public:
+    FakeSchema() {
+        inputs_["initial.velocity"] = {Dimension::speed, 187.5, false, 0.0, 3000.0};
+        inputs_["initial.altitude"] = {Dimension::length, 3048, false, -500.0, 1e5};
+        inputs_["decelerator.mass"] = {Dimension::mass, 50, false, 0.0, std::nullopt};
+        inputs_["riser.damping"] = {Dimension::damping, 200, false, std::nullopt, std::nullopt};
+        inputs_["decelerator.inflation.area"] = {Dimension::area, 0, true, std::nullopt,
+                                                 std::nullopt};
+        inputs_["decelerator.reefing_stages"] = {Dimension::dimensionless, 2, false, 1.0, 3.0};
+    }
+    std::optional<InputInfo> describe(std::string_view path) const override {
+        const auto it = inputs_.find(std::string(path));
+        if (it == inputs_.end()) return std::nullopt;
+        return it->second;
+    }
+    void set(std::string_view path, double si) override { set_[std::string(path)] = si; }
+    void scale(std::string_view path, double f) override { scaled_[std::string(path)] = f; }
+    std::map<std::string, double> set_, scaled_;
+
+  private:
+    std::map<std::string, InputInfo> inputs_;
+};
+
+const char* const good = R"(
+[initial]
+altitude = "10000 ft"
+
+[dispersions]
+seed = 42
+sampling = "lhs"
+
+[dispersions."initial.velocity"]
+distribution = "normal"
+sigma = "10 kt"
+
+[dispersions.initial.altitude]
+distribution = "truncated_normal"
+mean = "10000 ft"
+sigma = "100 ft"
+lower = "9700 ft"
+upper = "10300 ft"
+
+[dispersions."decelerator.mass"]
+distribution = "uniform"
+apply = "relative"
+lower = "-3 %"
+upper = 0.03
+
+[dispersions."decelerator.inflation.area"]
+distribution = "lognormal"
+apply = "factor"
+log_sigma = 0.02
+
+[dispersions."riser.damping"]
+distribution = "triangular"
+lower = "150 N s/m"
+upper = "300 N*s/m"
+
+[dispersions."decelerator.reefing_stages"]
+distribution = "choice"
+values = [1, 2, 3]
+weights = [1, 2, 1]
+
+[dispersions.correlation]
+inputs = ["initial.velocity", "decelerator.mass"]
+matrix = [[1, 0.4], [0.4, 1]]
+)";
+
+// The problems of a file, as the reader words them.
+std::vector<std::string> problems(const std::string& text) {
+    FakeSchema schema;
+    try {
+        read_dispersions(text, "case.toml", schema);
+    } catch (const InputError& e) {
+        std::vector<std::string> out;
+        for (const auto& p : e.problems()) out.push_back(p.to_string());
+        return out;
+    }
+    return {};
+}
+
+std::string one_problem(const std::string& text) {
+    const auto p = problems(text);
+    EXPECT_EQ(p.size(), 1u) << (p.empty() ? "none" : p.front());
+    return p.empty() ? "" : p.front();
+}
+
+}  // namespace
+
+TEST(StudyDispersions, ReadsEveryDistributionWithUnits) {
+    FakeSchema schema;
+    const Dispersions d = read_dispersions(good, "case.toml", schema);
+    EXPECT_EQ(d.seed, 42u);
+    EXPECT_EQ(d.sampling, Sampling::latin_hypercube);
+    ASSERT_EQ(d.inputs.size(), 6u);
+    const auto& v = d.inputs[0];
+    EXPECT_EQ(v.path, "initial.velocity");
+    EXPECT_EQ(v.line, 9);
+    EXPECT_EQ(v.distribution.kind, DistributionKind::normal);
+    EXPECT_EQ(v.distribution.mean, 187.5);                  // the nominal
+    EXPECT_EQ(v.distribution.sigma, 10 * (1852.0 / 3600));  // kt converted as units.hpp does
+    const auto& h = d.inputs[1];
+    EXPECT_EQ(h.path, "initial.altitude");  // nested tables join into the path
+    EXPECT_EQ(h.distribution.lower, 9700 * 0.3048);
+    const auto& m = d.inputs[2];
+    EXPECT_EQ(m.application, Application::relative);
+    EXPECT_EQ(m.distribution.lower, -0.03);
+    EXPECT_EQ(m.distribution.upper, 0.03);
+    const auto& a = d.inputs[3];
+    EXPECT_EQ(a.application, Application::factor);
+    EXPECT_EQ(a.distribution.median, 1);
+    EXPECT_EQ(a.nominal, 1);
+    const auto& c = d.inputs[4];
+    EXPECT_EQ(c.distribution.mode, 200);  // the nominal as the mode
+    EXPECT_EQ(c.distribution.upper, 300);
+    EXPECT_EQ(d.inputs[5].distribution.weights, (std::vector<double>{1, 2, 1}));
+    ASSERT_TRUE(d.correlation);
+    EXPECT_EQ(d.correlation->inputs, (std::vector<std::size_t>{0, 2}));
+    EXPECT_EQ(d.correlation->rank_correlation(0, 1), 0.4);
+}
+
+TEST(StudyDispersions, NoTableNoInputs) {
+    FakeSchema schema;
+    EXPECT_TRUE(read_dispersions("[initial]\naltitude = 1\n", "c.toml", schema).inputs.empty());
+}
+
+TEST(StudyDispersions, DrawsAppliedToTheCase) {
+    FakeSchema schema;
+    const Dispersions d = read_dispersions(good, "case.toml", schema);
+    const std::uint64_t n = 4000;
+    const DispersionSampler sampler(d, 42, n, Sampling::latin_hypercube);
+    std::vector<double> velocity, mass;
+    for (std::uint64_t i = 0; i < n; ++i) {
+        const auto v = sampler.values(i);
+        ASSERT_EQ(v.size(), 6u);
+        EXPECT_GE(v[1], 9700 * 0.3048);
+        EXPECT_LE(v[1], 10300 * 0.3048);
+        EXPECT_GE(v[2], 50 * 0.97 - 1e-12);
+        EXPECT_LE(v[2], 50 * 1.03 + 1e-12);
+        EXPECT_TRUE(v[5] == 1 || v[5] == 2 || v[5] == 3);
+        velocity.push_back(v[0]);
+        mass.push_back(v[2]);
+    }
+    // 4 standard errors (1 / sqrt(n - 1) = 0.016) of the requested 0.4.
+    EXPECT_NEAR(spearman(velocity, mass), 0.4, 4 / std::sqrt(n - 1.0));
+    const auto s = summarize(velocity);
+    EXPECT_NEAR(s.mean, 187.5, 4 * 10 * (1852.0 / 3600) / std::sqrt(n));
+    // The same case drawn again, alone: the same values.
+    EXPECT_EQ(sampler.values(17), sampler.values(17));
+    apply_values(d, sampler.values(17), schema);
+    EXPECT_EQ(schema.set_.at("initial.velocity"), sampler.values(17)[0]);
+    EXPECT_EQ(schema.scaled_.at("decelerator.inflation.area"), sampler.values(17)[3]);
+    EXPECT_EQ(schema.set_.count("decelerator.inflation.area"), 0u);
+}
+
+TEST(StudyDispersions, UnknownPathNamedWithItsLine) {
+    EXPECT_EQ(
+        one_problem("[dispersions.\"initial.speed\"]\ndistribution = \"normal\"\nsigma = 1\n"),
+        "case.toml:line 1:field dispersions.initial.speed: expected the path of an input, "
+        "found \"initial.speed\", which is none (paraload schema lists them)");
+}
+
+TEST(StudyDispersions, NegativeSigmaRefused) {
+    EXPECT_EQ(one_problem("\n[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\n"
+                          "sigma = \"-2 m/s\"\n"),
+              "case.toml:line 2:field dispersions.initial.velocity: expected sigma > 0, found -2");
+}
+
+TEST(StudyDispersions, BoundsOutOfOrderRefused) {
+    EXPECT_EQ(one_problem("[dispersions.\"decelerator.mass\"]\ndistribution = \"uniform\"\n"
+                          "lower = \"60 kg\"\nupper = \"40 kg\"\n"),
+              "case.toml:line 1:field dispersions.decelerator.mass: expected lower < upper, found "
+              "lower 60 and upper 40");
+}
+
+TEST(StudyDispersions, BoundOutsideThePlausibleRangeRefused) {
+    EXPECT_EQ(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"uniform\"\n"
+                          "lower = \"-10 m/s\"\nupper = \"200 m/s\"\n"),
+              "case.toml:line 1:field dispersions.initial.velocity.lower: expected a value within "
+              "the input's plausible range [0, 3000] m/s, found -10 m/s");
+    EXPECT_NE(one_problem("[dispersions.\"decelerator.reefing_stages\"]\ndistribution = "
+                          "\"choice\"\nvalues = [1, 4]\n")
+                  .find("plausible range [1, 3]"),
+              std::string::npos);
+}
+
+TEST(StudyDispersions, NonPositiveDefiniteCorrelationRefused) {
+    const std::string text = R"([dispersions."initial.velocity"]
+distribution = "normal"
+sigma = 1
+[dispersions."decelerator.mass"]
+distribution = "normal"
+sigma = 1
+[dispersions."riser.damping"]
+distribution = "normal"
+sigma = 1
+[dispersions.correlation]
+inputs = ["initial.velocity", "decelerator.mass", "riser.damping"]
+matrix = [[1, 0.9, -0.9],
+          [0.9, 1, 0.9],
+          [-0.9, 0.9, 1]]
+)";
+    EXPECT_EQ(one_problem(text),
+              "case.toml:line 12:field dispersions.correlation.matrix: expected a positive "
+              "definite correlation matrix, found one that is not (no joint distribution has "
+              "these correlations)");
+}
+
+TEST(StudyDispersions, OtherMistakesNamed) {
+    // Units of the wrong dimension, as the case file reader words them.
+    EXPECT_NE(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\n"
+                          "sigma = \"2 kg\"\n")
+                  .find("line 3:field dispersions.initial.velocity.sigma: expected a speed"),
+              std::string::npos);
+    EXPECT_NE(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"gauss\"\n")
+                  .find("line 2:field dispersions.initial.velocity.distribution: expected normal, "
+                        "truncated_normal, uniform, lognormal, triangular or choice, found the "
+                        "string \"gauss\""),
+              std::string::npos);
+    EXPECT_NE(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\n")
+                  .find("sigma: expected sigma for a normal distribution, found no value"),
+              std::string::npos);
+    EXPECT_NE(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\nsigma = "
+                          "1\nlower = 3\n")
+                  .find("line 4:field dispersions.initial.velocity.lower: unknown key for a "
+                        "normal distribution, expected mean or sigma"),
+              std::string::npos);
+    EXPECT_NE(one_problem("[dispersions.\"decelerator.inflation.area\"]\ndistribution = "
+                          "\"normal\"\nsigma = 0.1\n")
+                  .find("expected apply = \"factor\" for a table"),
+              std::string::npos);
+    EXPECT_NE(one_problem("[dispersions.\"decelerator.mass\"]\ndistribution = \"normal\"\napply = "
+                          "\"relative\"\nsigma = \"two %\"\n")
+                  .find("expected a fraction of the nominal"),
+              std::string::npos);
+    EXPECT_NE(
+        one_problem("[dispersions]\nsampling = \"sobol\"\n").find("expected \"mc\" or \"lhs\""),
+        std::string::npos);
+    EXPECT_NE(one_problem("[dispersions\n").find("case.toml:line 1: expected TOML"),
+              std::string::npos);
+    // Every problem of a file at once, in line order.
+    const auto all = problems(
+        "[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\nsigma = -1\n"
+        "[dispersions.\"nothing.here\"]\ndistribution = \"normal\"\nsigma = 1\n");
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_NE(all[0].find("line 1:"), std::string::npos);
+    EXPECT_NE(all[1].find("line 4:"), std::string::npos);
+}
