@@ -89,3 +89,16 @@ TEST(StudyStatistics, SpearmanClosedFormsAndTies) {
                      4.5 / std::sqrt(4.5 * 5));
     EXPECT_TRUE(std::isnan(spearman(std::vector<double>{1, 1}, std::vector<double>{1, 2})));
 }
+
+TEST(StudyStatistics, PercentileEstimateWithBounds) {
+    std::vector<double> v;
+    for (int i = 1; i <= 10; ++i) v.push_back(10.0 * i);
+    const auto median = estimate_percentile(v, 0.5, 0.95);
+    EXPECT_EQ(median.value, 55);
+    EXPECT_EQ(median.upper, 90.0);  // the 9th of 10 (binomial table above)
+    EXPECT_EQ(median.lower, 20.0);  // the 2nd
+    const auto design = estimate_percentile(v, 0.99865, 0.9);
+    EXPECT_FALSE(design.upper.has_value());  // 10 cases are far too few
+    EXPECT_EQ(design.cases_needed, 1705u);
+    EXPECT_EQ(design.lower, 100.0);  // P(X(10) <= x_p) = P(B = 10) = p^10 = 0.987
+}

@@ -156,8 +156,6 @@ TEST(StudyStore, KilledWriterThenResumeEqualsUninterruptedRun) {
     const std::string reference = dir.file("reference.db"), killed = dir.file("killed.db");
     write_all(reference, n, 32);
 
-    std::random_device entropy;
-    const int delay_ms = 5 + static_cast<int>(entropy() % 60);
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
@@ -173,12 +171,20 @@ TEST(StudyStore, KilledWriterThenResumeEqualsUninterruptedRun) {
         }
         _exit(0);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    // The kill at a random moment after the first batch is committed (read
+    // from this process, as another reader of the study would), so that it
+    // lands mid-study, possibly mid-commit.
+    const auto start = std::chrono::steady_clock::now();
+    while (committed_case_count(killed) == 0 &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(20))
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    std::random_device entropy;
+    const int delay_us = static_cast<int>(entropy() % 20000);
+    std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
     kill(child, SIGKILL);
     int status = 0;
     waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status))
-        << "the writer finished before the kill at " << delay_ms << " ms";
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the writer finished before the kill";
 
     std::uint64_t kept = 0;
     {
@@ -188,8 +194,11 @@ TEST(StudyStore, KilledWriterThenResumeEqualsUninterruptedRun) {
         EXPECT_EQ(kept + missing.size(), n);
         for (std::uint64_t i : missing) store.add(fake_case(i));
     }
-    SCOPED_TRACE("killed after " + std::to_string(delay_ms) + " ms with " + std::to_string(kept) +
-                 " rows committed");
+    RecordProperty("kill_delay_us", delay_us);
+    RecordProperty("rows_committed_before_kill", static_cast<int>(kept));
+    SCOPED_TRACE("killed " + std::to_string(delay_us) + " us after the first commit with " +
+                 std::to_string(kept) + " rows committed");
+    EXPECT_GT(kept, 0u);
     EXPECT_LT(kept, n);
     EXPECT_EQ(kept % 32, 0u);  // whole batches only
     expect_same_table(killed, reference);

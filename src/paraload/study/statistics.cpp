@@ -101,6 +101,18 @@ std::size_t cases_needed(double p, double confidence) {
     return std::max<std::size_t>(n, 1);
 }
 
+PercentileEstimate estimate_percentile(std::span<const double> sorted, double p,
+                                       double confidence) {
+    PercentileEstimate e;
+    e.p = p;
+    e.confidence = confidence;
+    e.value = percentile(sorted, p);
+    e.cases_needed = cases_needed(p, confidence);
+    if (const auto r = upper_bound_rank(sorted.size(), p, confidence)) e.upper = sorted[*r - 1];
+    if (const auto r = lower_bound_rank(sorted.size(), p, confidence)) e.lower = sorted[*r - 1];
+    return e;
+}
+
 std::vector<double> average_ranks(std::span<const double> values) {
     const std::size_t n = values.size();
     std::vector<std::size_t> order(n);

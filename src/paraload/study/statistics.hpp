@@ -38,6 +38,16 @@ std::optional<std::size_t> lower_bound_rank(std::size_t n, double p, double conf
 // 99.865th percentile at 90 %).
 std::size_t cases_needed(double p, double confidence);
 
+// A percentile with its distribution-free bounds, for a report.
+struct PercentileEstimate {
+    double p = 0, confidence = 0;
+    double value = 0;  // percentile(sorted, p)
+    std::optional<double> lower,
+        upper;                     // X(r) of lower_ / upper_bound_rank; nullopt: too few cases
+    std::size_t cases_needed = 0;  // for an upper bound at this confidence
+};
+PercentileEstimate estimate_percentile(std::span<const double> sorted, double p, double confidence);
+
 // Spearman's rank correlation: Pearson's of the ranks, ties given their
 // average rank. NaN when either sample is constant or n < 2.
 double spearman(std::span<const double> x, std::span<const double> y);

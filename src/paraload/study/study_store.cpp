@@ -345,33 +345,61 @@ StudyInfo read_study_info(const std::string& path) {
     }
 }
 
-std::vector<CaseRow> read_cases(const std::string& path) {
+void for_each_case(const std::string& path, const std::function<void(const CaseRow&)>& visit) {
     if (!std::filesystem::exists(path)) throw StudyStoreError(path + ": no such file");
     sqlite3* db = open_database(path, SQLITE_OPEN_READONLY);
-    std::vector<CaseRow> rows;
     try {
         const StudyInfo info = read_info(db, path);
         Statement s(db, "SELECT * FROM cases ORDER BY case_index");
+        CaseRow row;
         while (s.step()) {
-            CaseRow row;
             row.case_index = static_cast<std::uint64_t>(s.integer(0));
             const auto status = status_from_name(s.text(1));
             if (!status) throw StudyStoreError(path + ": an unknown status " + s.text(1));
             row.status = *status;
             row.message = s.text(2);
+            row.inputs.clear();
+            row.outputs.clear();
             int column = 3;
             for (std::size_t k = 0; k < info.inputs.size(); ++k)
                 row.inputs.push_back(s.real(column++));
             for (std::size_t k = 0; k < info.outputs.size(); ++k)
                 row.outputs.push_back(s.real(column++));
-            rows.push_back(std::move(row));
+            visit(row);
         }
     } catch (...) {
         sqlite3_close(db);
         throw;
     }
     sqlite3_close(db);
+}
+
+std::vector<CaseRow> read_cases(const std::string& path) {
+    std::vector<CaseRow> rows;
+    for_each_case(path, [&](const CaseRow& row) { rows.push_back(row); });
     return rows;
+}
+
+std::uint64_t committed_case_count(const std::string& path) {
+    if (!std::filesystem::exists(path)) return 0;
+    sqlite3* db = open_database(path, SQLITE_OPEN_READONLY);
+    std::uint64_t count = 0;
+    try {
+        Statement tables(db,
+                         "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = "
+                         "'cases'");
+        tables.step();
+        if (tables.integer(0) > 0) {
+            Statement s(db, "SELECT count(*) FROM cases");
+            s.step();
+            count = static_cast<std::uint64_t>(s.integer(0));
+        }
+    } catch (...) {
+        sqlite3_close(db);
+        throw;
+    }
+    sqlite3_close(db);
+    return count;
 }
 
 void merge_studies(const std::vector<std::string>& shards, const std::string& output) {

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -92,6 +93,12 @@ class StudyStore {
 StudyInfo read_study_info(const std::string& path);
 // Every case row, by case_index.
 std::vector<CaseRow> read_cases(const std::string& path);
+// Calls `visit` with each case row in case_index order, one row in memory
+// at a time (a report over 10^6 cases).
+void for_each_case(const std::string& path, const std::function<void(const CaseRow&)>& visit);
+// The rows committed so far (0 when the tables are not created yet), read
+// without writing: another process may be writing the study.
+std::uint64_t committed_case_count(const std::string& path);
 
 // Joins shard databases of one study into a new database `output` (which
 // must not exist): refuses shards of studies that differ (in anything but
