@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <random>
@@ -129,6 +130,24 @@ TEST(StudyStore, ResumingAnotherStudyRefused) {
     other.outputs.push_back("evaluations");
     EXPECT_THROW(StudyStore(path, other), StudyStoreError);
     EXPECT_THROW(read_cases(dir.file("none.db")), StudyStoreError);
+}
+
+TEST(StudyStore, NotADatabaseNamed) {
+    TempDir dir;
+    const std::string path = dir.file("case.toml");
+    {
+        std::FILE* f = std::fopen(path.c_str(), "w");
+        std::fputs("[initial]\naltitude = 3048\n and more text to fill a page header\n", f);
+        std::fclose(f);
+    }
+    try {
+        StudyStore store(path, study(5));
+        FAIL() << "accepted";
+    } catch (const StudyStoreError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(path + ": not a study database (SQLite: ", 0), 0u)
+            << e.what();
+    }
+    EXPECT_THROW(read_study_info(path), StudyStoreError);
 }
 
 TEST(StudyStore, ColumnNamesChecked) {

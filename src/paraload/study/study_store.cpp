@@ -251,18 +251,23 @@ StudyStore::StudyStore(const std::string& path, const StudyInfo& info, std::size
       info_(info),
       batch_size_(std::max<std::size_t>(batch_size, 1)) {
     db_->db = open_database(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
-    exec(db_->db, "PRAGMA journal_mode = WAL");
-    // In WAL mode NORMAL loses no committed transaction when the process
-    // dies (only on a power cut), at a fraction of FULL's fsyncs.
-    exec(db_->db, "PRAGMA synchronous = NORMAL");
-    if (!has_study_table(db_->db)) {
-        create_tables(db_->db, info, path);
-    } else {
-        const StudyInfo stored = read_info(db_->db, path);
-        const std::string d = stored.difference(info);
-        if (!d.empty())
-            throw StudyStoreError(path + ": the database holds another study (" + d + ")");
+    try {
+        exec(db_->db, "PRAGMA journal_mode = WAL");
+        // In WAL mode NORMAL loses no committed transaction when the process
+        // dies (only on a power cut), at a fraction of FULL's fsyncs.
+        exec(db_->db, "PRAGMA synchronous = NORMAL");
+        if (!has_study_table(db_->db)) {
+            create_tables(db_->db, info, path);
+            return;
+        }
+    } catch (const StudyStoreError& e) {
+        const std::string what = e.what();
+        if (what.rfind(path + ":", 0) == 0) throw;
+        throw StudyStoreError(path + ": not a study database (" + what + ")");
     }
+    const StudyInfo stored = read_info(db_->db, path);
+    const std::string d = stored.difference(info);
+    if (!d.empty()) throw StudyStoreError(path + ": the database holds another study (" + d + ")");
 }
 
 StudyStore::~StudyStore() {
