@@ -66,7 +66,6 @@ struct OpeningRun {
         for (std::size_t i = 0; i < events.size(); ++i) before[i] = g(events[i], t, x);
         while (stepper.current_time() < t_end) {
             const auto [a, b] = stepper.do_step(system);
-            if (observe) observe(a, std::min(b, t_end), state_at, frozen);
             std::optional<std::size_t> fire;
             SignChange best{};
             for (std::size_t i = 0; i < events.size(); ++i) {
@@ -82,6 +81,8 @@ struct OpeningRun {
                 }
                 before[i] = after;
             }
+            // Observed up to the event: past it the frozen phase's equations no longer hold.
+            if (observe) observe(a, fire ? best.after : std::min(b, t_end), state_at, frozen);
             if (fire) {
                 const OpeningEvent& e = events[*fire];
                 t = best.after;
