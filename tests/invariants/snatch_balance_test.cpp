@@ -57,7 +57,7 @@ struct Balance {
     double line_stretch_bracket = 1;
     double line_stretch_payout = 0;
     double snatch_speed = 0;  // payout rate at line stretch
-    double mu_at_stretch = 0;
+    SnatchLoad snatch;        // the recorder, fed every dense sample after line stretch
 };
 
 // `count_pick_up` false leaves the line's pick-up loss out of the account
@@ -165,8 +165,10 @@ Balance run_snatch(const SnatchCase& c, double t_end, bool count_pick_up = true)
             out.momentum_error =
                 std::max(out.momentum_error, std::hypot(pm[0] - p0[0], pm[1] - p0[1]) / p_scale);
             out.energy_error = std::max(out.energy_error, std::fabs(energy(s, ph) - e0) / e0);
-            if (ph.phase != OpeningPhase::deploying)
+            if (ph.phase != OpeningPhase::deploying) {
                 out.peak_tension = std::max(out.peak_tension, riser(s)[0]);
+                out.snatch.observe(t0 + (t1 - t0) * i / 50., riser(s)[0]);
+            }
         }
     };
     double t = 0;
@@ -177,6 +179,7 @@ Balance run_snatch(const SnatchCase& c, double t_end, bool count_pick_up = true)
             out.line_stretch_bracket = e->bracket;
             out.line_stretch_payout = std::hypot(y[4] - y[0], y[5] - y[1]);
             out.snatch_speed = riser(y)[3];
+            out.snatch.start(e->time);
         }
     }
     return out;
@@ -224,13 +227,21 @@ class SnatchPeak : public ::testing::TestWithParam<double> {};
 TEST_P(SnatchPeak, PeakTensionIsTheTwoMassClosedForm) {
     SnatchCase c = default_case();
     c.damping = GetParam();
-    const Balance b = run_snatch(c, 1.2);
+    const Balance b = run_snatch(c, 2.);
+    ASSERT_GT(b.line_stretch_time, 0.);
+    ASSERT_GT(b.snatch_speed, 1.);
     const double m1 =
         kForebodyMass + c.d.line_mass_per_length * (c.d.line_length - c.d.initial_payout);
     const SnatchEstimate e =
         snatch_estimate(m1, c.d.canopy_mass, b.snatch_speed, kStiffness, c.damping);
+    ASSERT_GT(e.peak_tension, 1e3);
     EXPECT_NEAR(b.peak_tension, e.peak_tension, 1e-6 * e.peak_tension)
         << "zeta = " << e.damping_ratio;
+    // The recorder's first peak is the snatch's, at the closed form's time
+    // within the sampling (50 samples a step).
+    ASSERT_TRUE(b.snatch.closed());
+    EXPECT_NEAR(b.snatch.peak(), e.peak_tension, 1e-6 * e.peak_tension);
+    EXPECT_NEAR(b.snatch.time() - b.snatch.line_stretch_time(), e.time_to_peak, 2e-3);
 }
 
 // zeta 0.05 (a nylon riser's order), 0.3, and 0.7 (peak at line stretch).

@@ -70,4 +70,23 @@ SnatchEstimate snatch_estimate(double m1, double m2, double v, double k, double 
     return out;
 }
 
+void SnatchLoad::start(double t) {
+    *this = SnatchLoad{};
+    started_ = true;
+    start_ = t;
+    time_ = t;
+}
+
+void SnatchLoad::observe(double t, double tension) {
+    if (!started_ || closed_ || t < start_) return;
+    if (tension >= peak_) {
+        peak_ = tension;
+        time_ = t;
+    } else if (tension < peak_ * (1. - 1e-6)) {
+        // A drop larger than rounding: a sample repeated at a step's start
+        // (the dense output against the step's own state) must not close it.
+        closed_ = true;
+    }
+}
+
 }  // namespace paraload

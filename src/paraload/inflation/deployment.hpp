@@ -77,4 +77,28 @@ struct SnatchEstimate {
 SnatchEstimate snatch_estimate(double forebody_mass, double canopy_mass, double relative_speed,
                                double stiffness, double damping);
 
+// The snatch load as an output: the riser tension's first peak after line
+// stretch, from the tension sampled in time order (each accepted step's
+// end, or finer on the dense output). The peak is the first local maximum:
+// the recorder closes at the first sample below the running maximum (by
+// more than 1e-6 of it, above rounding), so
+// the inflation's later loads are not taken for the snatch.
+class SnatchLoad {
+  public:
+    void start(double line_stretch_time);
+    void observe(double t, double tension);
+    bool started() const { return started_; }
+    bool closed() const { return closed_; }
+    double peak() const { return peak_; }                // [N]
+    double time() const { return time_; }                // of the peak [s]
+    double line_stretch_time() const { return start_; }  // [s]
+
+  private:
+    bool started_ = false;
+    bool closed_ = false;
+    double start_ = 0;
+    double peak_ = 0;
+    double time_ = 0;
+};
+
 }  // namespace paraload
