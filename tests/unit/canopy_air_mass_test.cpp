@@ -137,3 +137,32 @@ TEST(Deployment, SnatchEstimateUndampedIsMassSpring) {
 
 }  // namespace
 }  // namespace paraload
+
+namespace paraload {
+namespace {
+
+TEST(OpeningInputs, BadValuesAreNamedByField) {
+    CanopyShape shape;
+    EXPECT_TRUE(check_canopy_shape(shape).empty());
+    shape.depth_ratio = 0.;
+    shape.apparent_mass_coefficient = -1.;
+    const std::vector<std::string> s = check_canopy_shape(shape);
+    ASSERT_EQ(s.size(), 2u);
+    EXPECT_EQ(s[0].rfind("depth_ratio:", 0), 0u);
+    EXPECT_EQ(s[1].rfind("apparent_mass_coefficient:", 0), 0u);
+
+    Deployment d;
+    d.canopy_mass = 40.;
+    d.line_length = 30.;
+    d.initial_payout = 0.5;
+    EXPECT_TRUE(check_deployment(d).empty());
+    d.initial_payout = 0.;  // the pack would start on the attach point: no line direction
+    d.brake_force = NAN;
+    const std::vector<std::string> p = check_deployment(d);
+    ASSERT_EQ(p.size(), 2u);
+    EXPECT_EQ(p[0].rfind("initial_payout:", 0), 0u);
+    EXPECT_EQ(p[1].rfind("brake_force:", 0), 0u);
+}
+
+}  // namespace
+}  // namespace paraload

@@ -213,3 +213,22 @@ TEST(OpeningTriggers, DescribedAndChecked) {
 
 }  // namespace
 }  // namespace paraload
+
+namespace paraload {
+namespace {
+
+TEST(OpeningInputs, SequenceProblemsNameTheCanopyAndTheTriggers) {
+    OpeningSequence seq = sequence();
+    EXPECT_TRUE(check_opening_sequence(seq).empty());
+    seq.canopy.stages[2].overinflation = 0.5;
+    seq.extraction_time = -1.;
+    seq.release[0].value = -3.;  // a dynamic pressure below zero
+    const std::vector<std::string> p = check_opening_sequence(seq);
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_EQ(p[0].rfind("canopy.stages[2].overinflation:", 0), 0u);
+    EXPECT_EQ(p[1].rfind("extraction_time:", 0), 0u);
+    EXPECT_EQ(p[2].rfind("release[0].value:", 0), 0u);
+}
+
+}  // namespace
+}  // namespace paraload

@@ -1,5 +1,6 @@
 #include "paraload/inflation/canopy_air_mass.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace paraload {
@@ -27,6 +28,20 @@ CanopyAirMass canopy_air_mass(const CanopyShape& sh, double d, double d_rate, do
 
 PlaneForce air_momentum_force(double rate, double vx, double vz) {
     return {-rate * vx, -rate * vz};
+}
+
+std::vector<std::string> check_canopy_shape(const CanopyShape& sh) {
+    std::vector<std::string> p;
+    auto positive = [](double v) { return std::isfinite(v) && v > 0.; };
+    if (!positive(sh.projected_diameter_ratio))
+        p.push_back("projected_diameter_ratio: a ratio > 0 is expected (0.6-0.7 typical)");
+    if (!positive(sh.depth_ratio))
+        p.push_back("depth_ratio: a ratio > 0 is expected (1: hemisphere)");
+    if (!(std::isfinite(sh.apparent_mass_coefficient) && sh.apparent_mass_coefficient >= 0.))
+        p.push_back("apparent_mass_coefficient: a coefficient >= 0 is expected");
+    if (!std::isfinite(sh.skirt_offset))
+        p.push_back("skirt_offset: a finite length in m is expected");
+    return p;
 }
 
 }  // namespace paraload

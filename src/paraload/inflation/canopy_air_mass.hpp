@@ -4,6 +4,9 @@
 // momentum force -d(m_a)/dt V_air of the air being brought up to speed.
 #pragma once
 
+#include <string>
+#include <vector>
+
 namespace paraload {
 
 struct CanopyShape {
@@ -19,6 +22,9 @@ struct CanopyShape {
     bool include_enclosed_air = true;  // add rho V, the air inside, to the moving mass
     // a [m]: from the decelerator's pitch axis to the skirt plane, toward the crown.
     double skirt_offset = 0;
+    // The model adds air_momentum_force to the decelerator's forces (off:
+    // the air mass is inertia only, as the 1973 model's MA).
+    bool include_momentum_force = false;
 };
 
 struct CanopyAirMass {
@@ -43,5 +49,8 @@ struct PlaneForce {
 // -dm_a/dt (V - V_wind): the force on the decelerator when its air mass
 // grows while it moves through the air at (air_velocity_x, air_velocity_z).
 PlaneForce air_momentum_force(double air_mass_rate, double air_velocity_x, double air_velocity_z);
+
+// Problems with the inputs, each naming its field; empty when usable.
+std::vector<std::string> check_canopy_shape(const CanopyShape& shape);
 
 }  // namespace paraload

@@ -5,6 +5,25 @@
 
 namespace paraload {
 
+std::vector<std::string> check_deployment(const Deployment& d) {
+    std::vector<std::string> p;
+    auto at_least = [&](double v, double low, bool strict, const char* what) {
+        if (!std::isfinite(v) || (strict ? !(v > low) : !(v >= low))) p.push_back(what);
+    };
+    at_least(d.canopy_mass, 0., true, "canopy_mass: a mass > 0 kg is expected");
+    at_least(d.line_mass_per_length, 0., false,
+             "line_mass_per_length: a mass per length >= 0 kg/m is expected");
+    at_least(d.initial_payout, 0., true, "initial_payout: a distance > 0 m is expected");
+    if (std::isfinite(d.line_length) && std::isfinite(d.initial_payout) &&
+        !(d.line_length > d.initial_payout))
+        p.push_back("line_length: longer than initial_payout is expected (m)");
+    at_least(d.ejection_speed, 0., false, "ejection_speed: a speed >= 0 m/s is expected");
+    at_least(d.brake_force, 0., false, "brake_force: a force >= 0 N is expected");
+    at_least(d.pack_drag_area, 0., false, "pack_drag_area: a drag area >= 0 m^2 is expected");
+    at_least(d.pilot_drag_area, 0., false, "pilot_drag_area: a drag area >= 0 m^2 is expected");
+    return p;
+}
+
 PackState released_pack(const Deployment& d, const AttachPoint& a, double ex, double ez) {
     return {a.x + d.initial_payout * ex, a.z + d.initial_payout * ez,
             a.x_rate + d.ejection_speed * ex, a.z_rate + d.ejection_speed * ez};

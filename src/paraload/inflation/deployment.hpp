@@ -12,6 +12,9 @@
 // dashpot (snatch_estimate for the two-mass closed form).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "paraload/inflation/canopy_air_mass.hpp"
 
 namespace paraload {
@@ -26,6 +29,9 @@ struct Deployment {
     double pack_drag_area = 0;        // [m^2] of the pack
     double pilot_drag_area = 0;       // [m^2] of a pilot chute pulling the pack (0: none)
 };
+
+// Problems with the inputs, each naming its field; empty when usable.
+std::vector<std::string> check_deployment(const Deployment& deployment);
 
 // The deployment's states: the pack's motion (the payout length and rate
 // follow from it and the attach point: the paid-out line is straight).

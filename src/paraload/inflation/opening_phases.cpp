@@ -178,4 +178,18 @@ std::string_view phase_name(OpeningPhase p) {
     return "?";
 }
 
+std::vector<std::string> check_opening_sequence(const OpeningSequence& seq) {
+    std::vector<std::string> p;
+    for (const std::string& m : check_canopy_inflation(seq.canopy)) p.push_back("canopy." + m);
+    if (!(std::isfinite(seq.line_length) && seq.line_length >= 0.))
+        p.push_back("line_length: a length >= 0 m is expected");
+    if (!(std::isfinite(seq.extraction_time) && seq.extraction_time >= 0.))
+        p.push_back("extraction_time: a time >= 0 s is expected");
+    for (std::size_t i = 0; i < seq.deploy.size(); ++i)
+        check_trigger(seq.deploy[i], "deploy[" + std::to_string(i) + "]", p);
+    for (std::size_t i = 0; i < seq.release.size(); ++i)
+        check_trigger(seq.release[i], "release[" + std::to_string(i) + "]", p);
+    return p;
+}
+
 }  // namespace paraload

@@ -73,4 +73,7 @@ DragAreaSample opening_drag_area(const OpeningSequence& sequence, const OpeningS
 
 std::string_view phase_name(OpeningPhase phase);
 
+// Problems with the inputs (the canopy's included), each naming its field.
+std::vector<std::string> check_opening_sequence(const OpeningSequence& sequence);
+
 }  // namespace paraload
