@@ -21,11 +21,11 @@ struct ReefStage {
     double drag_area = 0;  // S_i [m^2], the stage's steady drag area (C_D S)
     // n_i [s (m/s)^e / m]: t_f = n D0 sqrt(dlambda) / V^e; with e = 1 a
     // number of canopy diameters travelled (Knacke: 8 flat circular, 10-12
-    // extended skirt, 5 to 14 others).
+    // extended skirt, 5-12 others; docs/inflation.md).
     double fill_constant = 0;
     FillConstantReference fill_constant_to = FillConstantReference::steady;
-    double velocity_exponent = 1;  // e_i [-], 1 in Knacke's form, 0.85-1 in field fits
-    double growth_exponent = 2;    // j_i [-], S - S_start ~ t^j; 1 ribbon/ringslot, 2, up to 6
+    double velocity_exponent = 1;  // e_i [-], 1 in Knacke's form
+    double growth_exponent = 2;    // j_i [-], S - S_start ~ t^j; 2 typical, 1 to 6
     double overinflation = 1;      // C_o,i [-], >= 1: the peak is C_o S_i (1: no overshoot)
     double deflation_time = 0;     // t_d,i [s], from the peak back to S_i
     bool skipped = false;          // the stage is passed over: its successor starts at once
