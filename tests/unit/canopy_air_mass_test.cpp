@@ -1,6 +1,6 @@
 // The canopy's air mass and inertia (canopy_air_mass.hpp) and the
 // deployment's rates and snatch estimate (deployment.hpp) in cases with a
-// closed form.
+// closed form; the model-facing InflationState from them (opening_inflation.hpp).
 #include "paraload/inflation/canopy_air_mass.hpp"
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "paraload/inflation/deployment.hpp"
+#include "paraload/inflation/opening_inflation.hpp"
 #include "paraload/inflation/reef_stages.hpp"
 
 namespace paraload {
@@ -162,6 +163,48 @@ TEST(OpeningInputs, BadValuesAreNamedByField) {
     ASSERT_EQ(p.size(), 2u);
     EXPECT_EQ(p[0].rfind("initial_payout:", 0), 0u);
     EXPECT_EQ(p[1].rfind("brake_force:", 0), 0u);
+}
+
+}  // namespace
+}  // namespace paraload
+
+namespace paraload {
+namespace {
+
+TEST(OpeningInflation, GivesTheTableModelsQuantitiesFromThePhysics) {
+    OpeningSequence seq;
+    seq.canopy.nominal_diameter = 20.;
+    ReefStage full;
+    full.drag_area = 250.;
+    full.fill_constant = 8.;
+    full.overinflation = 1.2;
+    full.deflation_time = 0.5;
+    seq.canopy.stages = {full};
+    CanopyShape shape;
+    shape.include_momentum_force = true;
+    FlightSample f;
+    f.airspeed = 60.;
+    const OpeningState s = start_at_line_stretch(seq, 1., f);
+    const double t = 1. + 0.5 * s.timing.fill_time;
+    const OpeningInflation o = opening_inflation(seq, shape, s, t, 1.1, 5000., 0.8);
+    const DragAreaSample area = opening_drag_area(seq, s, t);
+    EXPECT_EQ(o.drag_area, area.drag_area);
+    EXPECT_DOUBLE_EQ(o.state.area, area.drag_area / 0.8);
+    const CanopyAirMass air =
+        canopy_air_mass(shape, canopy_diameter(seq.canopy, area.drag_area),
+                        canopy_diameter_rate(seq.canopy, area.drag_area, area.rate), 1.1);
+    EXPECT_DOUBLE_EQ(o.state.added_mass, air.total);
+    EXPECT_DOUBLE_EQ(o.state.pitch_inertia, 5000. + air.pitch_inertia);
+    EXPECT_GT(o.air_mass_rate, 0.);
+    EXPECT_TRUE(o.momentum_force);
+    EXPECT_FALSE(o.state.out_of_range);
+    // Released: no area, no air, the dry inertia.
+    OpeningState released = s;
+    released.phase = OpeningPhase::released;
+    const OpeningInflation r = opening_inflation(seq, shape, released, t, 1.1, 5000., 0.8);
+    EXPECT_EQ(r.state.area, 0.);
+    EXPECT_EQ(r.state.added_mass, 0.);
+    EXPECT_EQ(r.state.pitch_inertia, 5000.);
 }
 
 }  // namespace
