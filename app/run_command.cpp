@@ -18,6 +18,7 @@
 #include "paraload/io/output/plots.hpp"
 #include "paraload/io/output/progress.hpp"
 #include "paraload/io/output/summary_json.hpp"
+#include "paraload/run/plan.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_summary.hpp"
 
@@ -55,57 +56,26 @@ Job read_job(const RunArgs& a) {
     return {a.input, runs_of(read_deck_file(a.input)), {}};
 }
 
-// The command line's --equations, --rcs and --switch over what the input
-// says: --equations replaces the set and re-applies the switches the case
-// file sets; --rcs and --switch come last.
-ModelOptions options_for(const CaseRun& run, const RunArgs& a) {
-    ModelOptions o = run.options;
-    if (!a.equations.empty()) {
-        o = ModelOptions::for_set(a.equations == "manual" ? EquationSet::manual
-                                                          : EquationSet::listing_1973);
-        for (const auto& [name, value] : run.switches) set_switch(o, name, value);
-    }
+// The command line's overrides of what the input says (run/plan.hpp has
+// the precedence).
+RunOverrides overrides_of(const RunArgs& a) {
+    RunOverrides o;
+    if (!a.equations.empty())
+        o.equations = a.equations == "manual" ? EquationSet::manual : EquationSet::listing_1973;
     if (!a.rcs.empty()) o.reaction_control = a.rcs == "on";
     for (const std::string& s : a.switches) {
         const auto eq = s.find('=');
-        set_switch(o, s.substr(0, eq), s.substr(eq + 1) == "on");
+        o.switches.emplace_back(s.substr(0, eq), s.substr(eq + 1) == "on");
     }
+    if (!a.integrator.empty()) o.method = parse_method(a.integrator);
+    if (a.rtol > 0) o.rtol = a.rtol;
+    if (a.atol > 0) o.atol = a.atol;
+    if (a.max_step > 0) o.max_step = a.max_step;
+    if (a.rk4_stability == "warn") o.rk4_stability = IntegratorSettings::Rk4Stability::warn;
+    if (a.rk4_stability == "off") o.rk4_stability = IntegratorSettings::Rk4Stability::off;
+    if (a.rk4_stability == "stop") o.rk4_stability = IntegratorSettings::Rk4Stability::stop;
+    o.outputs = {a.csv, a.listing, a.summary, a.plots};
     return o;
-}
-
-// The integrator of one run: default_integrator() for its equations, then
-// the case file's [integration] table, then the command line. A conflict
-// the command line makes (--equations 1973 over a case's dopri5) is a usage
-// error; one the case makes alone was refused by the reader.
-IntegratorSettings integrator_for(const ModelOptions& o, const CaseIntegration& c,
-                                  const RunArgs& a) {
-    // The defaults differ by method only (rtol = atol = 1e-6, max_step = 1 s).
-    IntegratorSettings s = default_integrator(o);
-    if (!a.integrator.empty()) {
-        s.method = *parse_method(a.integrator);
-    } else if (c.method) {
-        s.method = *c.method;
-    }
-    if (c.rtol) s.rtol = *c.rtol;
-    if (c.atol) s.atol = *c.atol;
-    if (c.max_step) s.max_step = *c.max_step;
-    if (c.rk4_stability) s.rk4_stability = *c.rk4_stability;
-    if (a.rtol > 0) s.rtol = a.rtol;
-    if (a.atol > 0) s.atol = a.atol;
-    if (a.max_step > 0) s.max_step = a.max_step;
-    if (a.rk4_stability == "warn") s.rk4_stability = IntegratorSettings::Rk4Stability::warn;
-    if (a.rk4_stability == "off") s.rk4_stability = IntegratorSettings::Rk4Stability::off;
-    if (a.rk4_stability == "stop") s.rk4_stability = IntegratorSettings::Rk4Stability::stop;
-    if (auto problem = integrator_problem(s, o)) {
-        const bool from_case = a.integrator.empty() && c.method;
-        throw std::invalid_argument(
-            *problem + (from_case
-                            ? " (integration.method = \"" + std::string(method_name(s.method)) +
-                                  "\" in the case file, with the equations the command "
-                                  "line chose)"
-                            : std::string()));
-    }
-    return s;
 }
 
 void print_stats(std::ostream& out, int run, const RunResult& r) {
@@ -124,26 +94,25 @@ void print_stats(std::ostream& out, int run, const RunResult& r) {
             << e.description << (e.located ? "" : " (to one step)") << '\n';
 }
 
-std::string pick(const std::string& from_command_line, const std::string& from_case) {
-    return from_command_line.empty() ? from_case : from_command_line;
-}
-
 }  // namespace
 
 int run_command(const RunArgs& a) {
     // Read and check the whole input before anything runs or is written.
     Job job = read_job(a);
     // Every run's model options and integrator before anything runs or is written.
+    const RunOverrides overrides = overrides_of(a);
     std::vector<ModelOptions> options;
     std::vector<IntegratorSettings> integrators;
     for (const CaseRun& run : job.runs) {
-        options.push_back(options_for(run, a));
-        integrators.push_back(integrator_for(options.back(), run.integration, a));
+        RunPlan p = plan(run, overrides, job.outputs);
+        options.push_back(p.options);
+        integrators.push_back(p.integrator);
     }
-    const std::string csv_path = pick(a.csv, job.outputs.csv);
-    const std::string listing_path = pick(a.listing, job.outputs.listing);
-    const std::string summary_path = pick(a.summary, job.outputs.summary);
-    const std::string plots_dir = pick(a.plots, job.outputs.plots);
+    const CaseOutputs outputs = plan_outputs(job.outputs, overrides.outputs);
+    const std::string& csv_path = outputs.csv;
+    const std::string& listing_path = outputs.listing;
+    const std::string& summary_path = outputs.summary;
+    const std::string& plots_dir = outputs.plots;
 
     std::optional<OutputFile> csv, listing, summary;
     if (!csv_path.empty()) csv.emplace(csv_path);
