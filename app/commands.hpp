@@ -12,9 +12,15 @@ inline constexpr int kExitBadInput = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitNumericalFailure = 3;
 inline constexpr int kExitInternal = 4;
+// An output cannot be written (the path and the OS's reason are printed),
+// the plots' folder cannot be used or gnuplot cannot be run.
+inline constexpr int kExitOutput = 5;
+// A run ended under a warning that its results are not reliable.
+inline constexpr int kExitUnreliable = 6;
+// SIGINT and SIGTERM: 128 + the signal (interrupt.hpp).
 
 struct RunArgs {
-    std::string input;  // a card deck, a .toml case, or empty for the built-in sample
+    std::string input;  // a card deck, a case file, `-` (standard input), or empty: the sample
     std::string csv, listing, summary, plots;
     std::string equations;  // "1973" | "manual" | empty: as the input says
     std::string rcs;        // "on" | "off" | empty

@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "output_file.hpp"
+#include "output_paths.hpp"
 #include "paraload/io/case/case_writer.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
 
@@ -15,9 +16,10 @@ int convert_command(const ConvertArgs& a) {
         std::cout << text;
         return kExitOk;
     }
+    check_distinct({{{"the deck", a.deck}, identity_of(a.deck)}}, {{"-o", a.output}});
     OutputFile out(a.output);
     out.stream() << text;
-    out.finish(true);
+    out.commit();
     std::cerr << a.deck << ": " << deck.runs.size() << " run(s) written to " << a.output << '\n';
     return kExitOk;
 }

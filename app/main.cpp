@@ -2,13 +2,16 @@
 // this folder, everything else is the library.
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "commands.hpp"
+#include "output_file.hpp"
 #include "paraload/io/input_error.hpp"
 #include "paraload/io/output/plots.hpp"
 #include "paraload/model_options.hpp"
+#include "paraload/run/plan.hpp"
 
 namespace {
 
@@ -24,16 +27,43 @@ std::string check_switch(const std::string& s) {
     return "";
 }
 
+// An input: an existing file, or `-` for the standard input.
+std::string check_input(std::string& s) {
+    if (s == "-") return "";
+    return CLI::ExistingFile(s);
+}
+
+// A tolerance or a step: a positive, finite number (not nan, inf or 0).
+CLI::Validator positive_finite(const std::string& name) {
+    return CLI::Validator(
+        [name](std::string& s) -> std::string {
+            double v = 0;
+            std::size_t used = 0;
+            try {
+                v = std::stod(s, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used == 0 || used != s.size())
+                return name + ": expected a positive, finite number (such as 1e-6), found '" + s +
+                       "'";
+            if (auto problem = paraload::positive_finite_problem(name, v)) return *problem;
+            return "";
+        },
+        "POSITIVE");
+}
+
 void add_run_options(CLI::App* cmd, RunArgs& run) {
     cmd->add_option("INPUT", run.input,
-                    "A 1973 card deck (80-column cards, 8F10.0) or a TOML case file (.toml, "
-                    "docs/case-format.md); without it, the built-in sample case")
-        ->check(CLI::ExistingFile);
+                    "A 1973 card deck (80-column cards, 8F10.0) or a TOML case file "
+                    "(docs/case-format.md; told by its .toml extension or by its content), or - "
+                    "for the standard input; without it, the built-in sample case")
+        ->check(CLI::Validator(check_input, "FILE|-"));
     cmd->add_option("--csv", run.csv,
                     "Write one row per printed block: RUN and the listing's 84 quantities "
                     "(the manual's names and units), at full precision");
     cmd->add_option("--listing", run.listing,
-                    "Write the 1973-style listing to this file instead of standard output");
+                    "Write the 1973-style listing to this file (none is written otherwise)");
     cmd->add_option("--summary", run.summary,
                     "Write the run summary (peak loads and their times, slack intervals, how "
                     "each run ended) as JSON; the summary is also printed on standard error");
@@ -65,11 +95,11 @@ void add_run_options(CLI::App* cmd, RunArgs& run) {
                     "tolerances such as 1e-4); docs/numerics.md")
         ->check(CLI::IsMember({"rk4", "dopri5", "ros34pw2"}));
     cmd->add_option("--rtol", run.rtol, "dopri5, ros34pw2: relative tolerance (default 1e-6)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_finite("--rtol"));
     cmd->add_option("--atol", run.atol, "dopri5, ros34pw2: absolute tolerance (default 1e-6)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_finite("--atol"));
     cmd->add_option("--max-step", run.max_step, "dopri5, ros34pw2: largest step [s] (default 1)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_finite("--max-step"));
     cmd->add_option("--rk4-stability", run.rk4_stability,
                     "rk4: what to do when DT is beyond RK4's stability limit for the riser: "
                     "stop (default; the run stops naming the time and a stable DT), warn, off")
@@ -89,7 +119,9 @@ int main(int argc, char** argv) {
 
     RunArgs run;
     CLI::App* run_cmd = app.add_subcommand(
-        "run", "Run every case of a card deck or case file; the listing goes to standard output");
+        "run",
+        "Run every case of a card deck or case file; the summary goes to standard error, the "
+        "listing, CSV, JSON summary and plots to the files named");
     add_run_options(run_cmd, run);
 
     ConvertArgs convert;
@@ -123,11 +155,22 @@ int main(int argc, char** argv) {
         std::cerr << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::invalid_argument& e) {
-        std::cerr << "paraload run: " << e.what() << '\n';
+        // A plan that cannot run, an output over an input.
+        std::cerr << (*run_cmd       ? "paraload run: "
+                      : *convert_cmd ? "paraload convert: "
+                                     : "paraload plot: ")
+                  << e.what() << '\n';
         return kExitUsage;
+    } catch (const OutputError& e) {
+        std::cerr << "paraload: " << e.what() << '\n';
+        return kExitOutput;
     } catch (const paraload::PlotError& e) {
         std::cerr << "paraload: " << e.what() << '\n';
-        return kExitInternal;
+        return kExitOutput;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // Outside the checked writes: creating the plots' folder.
+        std::cerr << "paraload: " << e.what() << '\n';
+        return kExitOutput;
     } catch (const std::exception& e) {
         std::cerr << "paraload: internal error: " << e.what() << '\n';
         return kExitInternal;

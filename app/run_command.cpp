@@ -1,14 +1,24 @@
-// paraload run: read a deck or case file whole, then run each case, writing
-// the listing, CSV, summary and plots it asks for.
+// paraload run: read a deck or case file whole, plan every run, check the
+// outputs, then run each case (run_one), writing the listing, CSV, summary
+// and plots it asks for. Nothing is lost: outputs go to temporaries renamed
+// into place when complete; a failing run of a batch does not stop the
+// others; a signal stops at the next step and keeps FILE.partial; a plot
+// failure comes after every other output is in place.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
+#include <map>
 #include <optional>
+#include <sstream>
 
 #include "commands.hpp"
 #include "default_case.hpp"
+#include "interrupt.hpp"
 #include "output_file.hpp"
+#include "output_paths.hpp"
 #include "paraload/dynamics/model.hpp"
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
@@ -18,6 +28,7 @@
 #include "paraload/io/output/plots.hpp"
 #include "paraload/io/output/progress.hpp"
 #include "paraload/io/output/summary_json.hpp"
+#include "paraload/io/read_input_file.hpp"
 #include "paraload/run/plan.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_summary.hpp"
@@ -29,10 +40,14 @@ struct Job {
     std::string name;  // for messages
     std::vector<CaseRun> runs;
     CaseOutputs outputs;
+    std::optional<FileIdentity> input;  // the file read, to refuse writing over it
 };
 
-bool is_case_file(const std::string& path) {
-    return std::filesystem::path(path).extension() == ".toml";
+bool has_extension(const std::string& path, const char* ext) {
+    std::string e = std::filesystem::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return e == ext;
 }
 
 // Every run of a deck runs the 1973 equations unless told otherwise.
@@ -42,18 +57,50 @@ std::vector<CaseRun> runs_of(const Deck& deck) {
     return runs;
 }
 
+Job job_of_text(const std::string& text, const std::string& name, bool case_file) {
+    if (case_file) {
+        CaseFile f = parse_case_toml(text, name);
+        return {name, std::move(f.runs), f.outputs, {}};
+    }
+    return {name, runs_of(parse_deck(text, name)), {}, {}};
+}
+
+// A case file by its extension (.toml, any case) or, when the extension is
+// neither that nor .deck, by its content (looks_like_toml); `-` is the
+// standard input.
 Job read_job(const RunArgs& a) {
     if (a.input.empty()) {
         std::cerr << "paraload: no input given; running the built-in sample case, the manual's "
                      "sample deck (examples/sample.deck)\n";
-        return {
-            "examples/sample.deck", runs_of(parse_deck(kDefaultDeck, "examples/sample.deck")), {}};
+        return {"examples/sample.deck",
+                runs_of(parse_deck(kDefaultDeck, "examples/sample.deck")),
+                {},
+                {}};
     }
-    if (is_case_file(a.input)) {
+    if (a.input == "-") {
+        const std::string text{std::istreambuf_iterator<char>(std::cin),
+                               std::istreambuf_iterator<char>()};
+        Job job = job_of_text(text, "standard input", looks_like_toml(text));
+        job.input = standard_input_identity();
+        return job;
+    }
+    Job job;
+    if (has_extension(a.input, ".toml")) {
         CaseFile f = read_case_file(a.input);
-        return {a.input, std::move(f.runs), f.outputs};
+        job = {a.input, std::move(f.runs), f.outputs, {}};
+    } else if (has_extension(a.input, ".deck")) {
+        job = {a.input, runs_of(read_deck_file(a.input)), {}, {}};
+    } else {
+        std::string why;
+        const auto text = read_input_file(a.input, why);
+        if (!text) {
+            job = {a.input, runs_of(read_deck_file(a.input)), {}, {}};  // throws, saying why
+        } else {
+            job = job_of_text(*text, a.input, looks_like_toml(*text));
+        }
     }
-    return {a.input, runs_of(read_deck_file(a.input)), {}};
+    job.input = identity_of(a.input);
+    return job;
 }
 
 // The command line's overrides of what the input says (run/plan.hpp has
@@ -78,6 +125,88 @@ RunOverrides overrides_of(const RunArgs& a) {
     return o;
 }
 
+// Refuses, before anything runs, an output that is the input or another
+// output (by identity), a plots folder that cannot be used, and plots
+// without gnuplot.
+void check_outputs(const Job& job, const CaseOutputs& outputs, const RunArgs& a) {
+    const auto what = [](const std::string& cli, const char* option, const char* key) {
+        return std::string(cli.empty() ? key : option);
+    };
+    std::vector<NamedPath> files;
+    if (!outputs.csv.empty()) files.push_back({what(a.csv, "--csv", "outputs.csv"), outputs.csv});
+    if (!outputs.listing.empty())
+        files.push_back({what(a.listing, "--listing", "outputs.listing"), outputs.listing});
+    if (!outputs.summary.empty())
+        files.push_back({what(a.summary, "--summary", "outputs.summary"), outputs.summary});
+    if (!outputs.plots.empty()) {
+        const std::string option = what(a.plots, "--plots", "outputs.plots");
+        if (auto problem = plots_folder_problem(outputs.plots))
+            throw OutputError(outputs.plots, *problem);
+        if (auto missing = program_missing(PlotOptions{}.gnuplot))
+            throw PlotError(option + " " + outputs.plots +
+                            ": gnuplot is needed to draw the plots and cannot be run (" + *missing +
+                            "; install gnuplot, e.g. the Debian package gnuplot-nox)");
+        for (int run = 1; run <= static_cast<int>(job.runs.size()); ++run)
+            for (const std::string& f : plot_files(outputs.plots, run))
+                files.push_back({option + " file", f});
+    }
+    check_distinct({{{"the input", job.name}, job.input}}, files);
+}
+
+struct OpenOutputs {
+    std::optional<OutputFile> csv, listing, summary;
+    std::vector<OutputFile*> all() {
+        std::vector<OutputFile*> v;
+        for (auto* f : {&csv, &listing, &summary})
+            if (*f) v.push_back(&**f);
+        return v;
+    }
+};
+
+// What one run left for the command to report and to write after it.
+struct RunOutcome {
+    RunSummary summary;
+    std::string equations;
+    bool failed = false;       // a fatal diagnostic: a numerical failure
+    bool unreliable = false;   // a warning that voids the results
+    bool interrupted = false;  // stopped by SIGINT/SIGTERM
+    double end_time = 0;       // [s], where it stopped
+    std::optional<PlotData> plot;
+};
+
+// Thrown by the run's observer when a signal came and the driver went on
+// past its next step: the run stops here.
+struct RunInterrupted {
+    double time;
+};
+
+// The driver marks a warning that voids the results; RK4 past its
+// stability limit under --rk4-stability warn is one whatever the driver.
+bool is_unreliable(const Diagnostic& d) {
+    return d.unreliable ||
+           (d.severity == Diagnostic::Severity::warning && d.code == "rk4-unstable");
+}
+
+// Every kind of warning once, at its first occurrence, with how many there
+// were; the ones that void the results say so.
+void report_warnings(std::ostream& out, const std::string& name, int run,
+                     const std::vector<Diagnostic>& diagnostics) {
+    std::vector<std::string> order;
+    std::map<std::string, std::pair<const Diagnostic*, int>> kinds;
+    for (const Diagnostic& d : diagnostics) {
+        if (d.severity != Diagnostic::Severity::warning) continue;
+        auto [it, fresh] = kinds.try_emplace(d.code, &d, 0);
+        if (fresh) order.push_back(d.code);
+        ++it->second.second;
+    }
+    for (const std::string& code : order) {
+        const auto& [d, count] = kinds[code];
+        out << name << ": run " << run << ": warning at T = " << d->time << " s: " << d->message
+            << " [" << code << (count > 1 ? ", " + std::to_string(count) + " times" : "") << "]"
+            << (is_unreliable(*d) ? "; the results after it are not reliable" : "") << '\n';
+    }
+}
+
 void print_stats(std::ostream& out, int run, const RunResult& r) {
     const IntegratorStats& s = r.stats;
     const std::string jacobian = s.method == IntegrationMethod::ros34pw2
@@ -94,81 +223,166 @@ void print_stats(std::ostream& out, int run, const RunResult& r) {
             << e.description << (e.located ? "" : " (to one step)") << '\n';
 }
 
+// One run: the model, the run, its listing and CSV rows, its report on
+// standard error. Throws OutputError when an output cannot be written and
+// RunInterrupted when a signal stops it where the driver did not.
+RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const RunPlan& plan,
+                   OpenOutputs& out, Progress& progress, const RunArgs& a) {
+    RunOutcome outcome;
+    const Model model = build_model(run.input, plan.options);
+    IntegratorSettings integrator = plan.integrator;
+    integrator.stop_request = &stop_requested;
+    outcome.equations = std::string(equation_set_name(model.options.equations));
+    SummaryRecorder recorder(model);
+    progress.begin_run(run_number, model.input.run.end_time);
+    // The driver ends the run at its next step once stop_request is set;
+    // should it go on for more, the run stops here.
+    int states_after_stop = 0;
+    const StepObserver stop_check{[&](double t, const State&, const Evaluation&) {
+        if (stop_requested.load(std::memory_order_relaxed) && ++states_after_stop > 2)
+            throw RunInterrupted{t};
+    }};
+    const StepObserver observer =
+        combine_observers({recorder.observer(), progress.observer(), stop_check});
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult result = run_case(model, run_number, integrator, &observer);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.finish();
+    outcome.summary = recorder.finish(result, wall);
+    outcome.end_time = outcome.summary.end_time;
+    outcome.interrupted = result.end_reason == EndReason::interrupted;
+
+    if (out.listing) write_listing(out.listing->stream(), model.input, result);
+    if (out.csv) write_csv_rows(out.csv->stream(), result);
+    if (!a.quiet) print_summary(std::cerr, outcome.summary);
+    if (a.stats) print_stats(std::cerr, run_number, result);
+    report_warnings(std::cerr, job.name, run_number, result.diagnostics);
+    for (const Diagnostic& d : result.diagnostics) {
+        if (is_unreliable(d)) outcome.unreliable = true;
+        if (d.severity != Diagnostic::Severity::fatal) continue;
+        std::cerr << job.name << ": run " << run_number << ": " << d.message << '\n';
+        outcome.failed = true;
+    }
+    if (!plan.outputs.plots.empty() && !outcome.failed && !outcome.interrupted)
+        outcome.plot = plot_data(result, model.input);
+    return outcome;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
 }  // namespace
 
 int run_command(const RunArgs& a) {
-    // Read and check the whole input before anything runs or is written.
+    // Read and check the whole input, plan every run and check every output
+    // before anything runs or is written.
     Job job = read_job(a);
-    // Every run's model options and integrator before anything runs or is written.
     const RunOverrides overrides = overrides_of(a);
-    std::vector<ModelOptions> options;
-    std::vector<IntegratorSettings> integrators;
-    for (const CaseRun& run : job.runs) {
-        RunPlan p = plan(run, overrides, job.outputs);
-        options.push_back(p.options);
-        integrators.push_back(p.integrator);
-    }
+    std::vector<RunPlan> plans;
+    for (const CaseRun& run : job.runs) plans.push_back(plan(run, overrides, job.outputs));
     const CaseOutputs outputs = plan_outputs(job.outputs, overrides.outputs);
-    const std::string& csv_path = outputs.csv;
-    const std::string& listing_path = outputs.listing;
-    const std::string& summary_path = outputs.summary;
-    const std::string& plots_dir = outputs.plots;
+    check_outputs(job, outputs, a);
 
-    std::optional<OutputFile> csv, listing, summary;
-    if (!csv_path.empty()) csv.emplace(csv_path);
-    if (!listing_path.empty()) listing.emplace(listing_path);
-    if (!summary_path.empty()) summary.emplace(summary_path);
-    std::ostream& list_out = listing ? listing->stream() : std::cout;
-    if (csv) write_csv_header(csv->stream());
+    OpenOutputs out;
+    if (!outputs.csv.empty()) out.csv.emplace(outputs.csv);
+    if (!outputs.listing.empty()) out.listing.emplace(outputs.listing);
+    if (!outputs.summary.empty()) out.summary.emplace(outputs.summary);
 
+    install_stop_handlers();
     Progress progress(std::cerr);
-    std::vector<RunSummary> summaries;
-    std::vector<std::string> equations;
-    bool failed = false;
-    int run_number = 0;
-    for (const CaseRun& run : job.runs) {
-        const Model model = build_model(run.input, options[static_cast<std::size_t>(run_number)]);
-        const IntegratorSettings& integrator = integrators[static_cast<std::size_t>(run_number)];
-        ++run_number;
-        equations.emplace_back(equation_set_name(model.options.equations));
-        SummaryRecorder recorder(model);
-        progress.begin_run(run_number, model.input.run.end_time);
-        const StepObserver observer = combine_observers({recorder.observer(), progress.observer()});
-        const auto start = std::chrono::steady_clock::now();
-        const RunResult result = run_case(model, run_number, integrator, &observer);
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<RunOutcome> outcomes;
+    bool interrupted = false;
+    double interrupted_at = 0;
+    try {
+        if (out.csv) write_csv_header(out.csv->stream());
+        for (std::size_t i = 0; i < job.runs.size() && !interrupted; ++i) {
+            const int number = static_cast<int>(i) + 1;
+            if (stop_requested) {
+                interrupted = true;
+                break;
+            }
+            try {
+                outcomes.push_back(run_one(job, job.runs[i], number, plans[i], out, progress, a));
+            } catch (const RunInterrupted& stop) {
+                progress.finish();
+                interrupted = true;
+                interrupted_at = stop.time;
+                std::cerr << job.name << ": run " << number << " interrupted by "
+                          << stop_signal_name() << " at T = " << stop.time << " s\n";
+                break;
+            }
+            if (outcomes.back().failed && job.runs.size() > 1)
+                std::cerr << job.name << ": run " << number << " of " << job.runs.size()
+                          << " failed; the other runs go on\n";
+            if (outcomes.back().interrupted) {
+                interrupted = true;
+                interrupted_at = outcomes.back().end_time;
+                std::cerr << job.name << ": run " << number << " interrupted by "
+                          << stop_signal_name() << " at T = " << interrupted_at << " s\n";
+            }
+        }
+        if (out.summary) {
+            std::vector<RunSummary> summaries;
+            for (const RunOutcome& o : outcomes) summaries.push_back(o.summary);
+            const bool same = std::all_of(
+                outcomes.begin(), outcomes.end(),
+                [&](const RunOutcome& o) { return o.equations == outcomes[0].equations; });
+            write_summary_json(out.summary->stream(), summaries,
+                               {job.name, same && !outcomes.empty() ? outcomes[0].equations : ""});
+        }
+    } catch (const OutputError&) {
         progress.finish();
-        summaries.push_back(recorder.finish(result, wall));
+        for (OutputFile* f : out.all()) f->abandon();
+        throw;
+    }
 
-        write_listing(list_out, model.input, result);
-        if (csv) write_csv_rows(csv->stream(), result);
-        if (!a.quiet) print_summary(std::cerr, summaries.back());
-        if (a.stats) print_stats(std::cerr, run_number, result);
-        for (const Diagnostic& d : result.diagnostics) {
-            if (d.severity != Diagnostic::Severity::fatal) continue;
-            std::cerr << job.name << ": run " << run_number << ": " << d.message << '\n';
-            failed = true;
-        }
-        if (!plots_dir.empty() && !failed) {
-            std::filesystem::create_directories(plots_dir);
-            for (const std::string& f : write_plots(plots_dir, plot_data(result, model.input)))
+    const std::size_t failed = static_cast<std::size_t>(std::count_if(
+        outcomes.begin(), outcomes.end(), [](const RunOutcome& o) { return o.failed; }));
+    const bool unreliable = std::any_of(outcomes.begin(), outcomes.end(),
+                                        [](const RunOutcome& o) { return o.unreliable; });
+    // Complete unless a signal stopped the command or no run finished: a
+    // batch's failed run is in the outputs as far as it went.
+    if (interrupted || failed == outcomes.size()) {
+        std::vector<std::string> kept;
+        for (OutputFile* f : out.all()) kept.push_back(f->keep_partial());
+        if (!kept.empty())
+            std::cerr << (interrupted ? "what was computed is kept in "
+                                      : "incomplete output left in ")
+                      << joined(kept) << '\n';
+        if (interrupted) return interrupted_status();
+        return kExitNumericalFailure;
+    }
+    for (OutputFile* f : out.all()) f->commit();
+
+    bool plots_failed = false;
+    for (const RunOutcome& o : outcomes) {
+        if (!o.plot) continue;
+        try {
+            std::filesystem::create_directories(outputs.plots);
+            for (const std::string& f : write_plots(outputs.plots, *o.plot))
                 if (!a.quiet) std::cerr << "plot: " << f << '\n';
+        } catch (const std::exception& e) {
+            std::cerr << "paraload: plots of run " << o.plot->run_number << ": " << e.what()
+                      << '\n';
+            plots_failed = true;
         }
-        if (failed) break;
     }
-    if (summary) {
-        const bool same = std::all_of(equations.begin(), equations.end(),
-                                      [&](const std::string& e) { return e == equations[0]; });
-        write_summary_json(summary->stream(), summaries,
-                           {job.name, same && !equations.empty() ? equations[0] : ""});
+    if (plots_failed) return kExitOutput;
+    if (failed > 0) {
+        std::cerr << job.name << ": " << failed << " of " << outcomes.size()
+                  << " runs failed; the others are complete in the outputs\n";
+        return kExitNumericalFailure;
     }
-    for (auto* f : {&csv, &listing, &summary}) {
-        if (!*f) continue;
-        const std::string name = (*f)->finish(!failed);
-        if (failed) std::cerr << "incomplete output left in " << name << '\n';
+    if (unreliable) {
+        std::cerr << job.name
+                  << ": a run ended under a warning that its results are not reliable\n";
+        return kExitUnreliable;
     }
-    return failed ? kExitNumericalFailure : kExitOk;
+    return kExitOk;
 }
 
 }  // namespace paraload::app

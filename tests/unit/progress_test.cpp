@@ -1,10 +1,11 @@
-// The progress line: nothing when the stream is not a terminal; on a
-// terminal (forced), after the delay, one line rewritten with '\r' and
-// cleared at the end.
+// The progress line: when the stream is not a terminal, a line of its own
+// every few seconds; on a terminal (forced), after the delay, one line
+// rewritten with '\r' and cleared at the end.
 #include "paraload/io/output/progress.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -23,14 +24,14 @@ struct FakeClock {
     }
 };
 
-TEST(Progress, SilentWhenNotATerminal) {
+TEST(Progress, ALineEveryFewSecondsWhenNotATerminal) {
     std::ostringstream out;
     FakeClock clock;
     {
         Progress p(
             out, [] { return false; }, {}, clock.clock());
         p.begin_run(1, 14.0);
-        for (int i = 0; i < 100; ++i) {
+        for (int i = 0; i < 100; ++i) {  // 50 s of wall time
             clock.now += 0.5;
             p.update(0.1 * i);
         }
@@ -38,6 +39,24 @@ TEST(Progress, SilentWhenNotATerminal) {
         EXPECT_FALSE(p.shown());
         p.finish();
     }
+    // At 5, 10, ... 50 s: ten whole lines, no carriage return, nothing to clear.
+    const std::string text = out.str();
+    EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 10) << text;
+    EXPECT_EQ(text.substr(0, text.find('\n')), "run 1: T = 0.9 / 14.0 s");
+}
+
+TEST(Progress, NothingFromAShortRunWhenNotATerminal) {
+    std::ostringstream out;
+    FakeClock clock;
+    Progress p(
+        out, [] { return false; }, {}, clock.clock());
+    p.begin_run(1, 14.0);
+    for (int i = 0; i < 40; ++i) {  // 4 s
+        clock.now += 0.1;
+        p.update(0.1 * i);
+    }
+    p.finish();
     EXPECT_EQ(out.str(), "");
 }
 

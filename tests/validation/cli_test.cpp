@@ -92,13 +92,16 @@ TEST_F(Cli, DivergingRunStopsAndLeavesPartialFiles) {
     // 0.4 s (K = 5.6e5 N/m, reduced mass 2300 kg), so RK4 goes unstable
     // within a few steps.
     std::ofstream(path("s.csv")) << "stale output of an earlier run\n";
-    const Outcome o = run("run " + kData + "sample_dt_0.5.deck --csv " + path("s.csv"));
+    const Outcome o = run("run " + kData + "sample_dt_0.5.deck --csv " + path("s.csv") +
+                          " --listing " + path("s.lst"));
     EXPECT_EQ(o.status, 3);
     EXPECT_NE(o.err.find("numerical failure at T = "), std::string::npos) << o.err;
     EXPECT_NE(o.err.find("last finite state"), std::string::npos) << o.err;
     EXPECT_FALSE(fs::exists(path("s.csv")));
     EXPECT_TRUE(fs::exists(path("s.csv.partial")));
-    EXPECT_NE(slurp(dir_ / "stdout.txt").find("FATAL: numerical failure"), std::string::npos);
+    EXPECT_NE(slurp(path("s.lst.partial")).find("FATAL: numerical failure"), std::string::npos);
+    // The listing is written only when asked for.
+    EXPECT_TRUE(slurp(dir_ / "stdout.txt").empty());
 }
 
 TEST_F(Cli, TwoRunsAreNumbered) {

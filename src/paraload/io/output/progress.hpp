@@ -1,7 +1,9 @@
-// Progress of a long run on a terminal: after about a second of wall time,
+// Progress of a long run. On a terminal: after about a second of wall time,
 // one line `run N: T = 12.3 / 14.0 s`, rewritten in place with '\r' and
-// cleared when the run finishes. Nothing at all when the stream is not a
-// terminal (a file, a pipe, a CI log), so redirected output stays clean.
+// cleared when the run finishes. Elsewhere (a file, a pipe, a CI log): the
+// same text as a line of its own every few seconds (ProgressOptions::
+// line_interval), the first after that long, so a short run writes nothing
+// and a long one shows it is alive.
 //
 //   Progress progress(std::cerr);  // checks isatty(fileno(stderr))
 //   progress.begin_run(run_number, model.input.run.end_time);
@@ -24,6 +26,8 @@ bool stderr_is_terminal();
 struct ProgressOptions {
     double delay = 1.0;     // [s] of wall time before the line first appears
     double interval = 0.1;  // [s] at least between two rewrites
+    // Not a terminal: [s] of wall time before the first line and between two.
+    double line_interval = 5.0;
 };
 
 class Progress {
@@ -53,9 +57,11 @@ class Progress {
     StepObserver observer();
 
     bool active() const { return active_; }  // the stream is a terminal
-    bool shown() const { return shown_; }    // a line is on the screen now
+    bool shown() const { return shown_; }    // a line is on the screen now (terminal)
 
   private:
+    std::string text(double t) const;  // "run N: T = t / TTT s"
+
     std::ostream& out_;
     bool active_;
     ProgressOptions options_;
