@@ -72,8 +72,8 @@ inline void check_distinct(
             ::stat(out.path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
         for (const auto& [in, in_id] : inputs)
             if (in_id && *in_id == *id)
-                throw OutputConflict(out.what + " " + out.path + " is " + in.what + " (" + in.path +
-                                     "): refusing to overwrite it");
+                throw OutputConflict(out.what + " " + out.path + " is " + in.what + " " + in.path +
+                                     ": refusing to overwrite it");
         if (device) continue;
         for (const auto& [other, other_id] : seen)
             if (other_id == *id)

@@ -150,7 +150,7 @@ void check_outputs(const Job& job, const CaseOutputs& outputs, const RunArgs& a)
             for (const std::string& f : plot_files(outputs.plots, run))
                 files.push_back({option + " file", f});
     }
-    check_distinct({{{"the input", job.name}, job.input}}, files);
+    check_distinct({{{"the input file", job.name}, job.input}}, files);
 }
 
 struct OpenOutputs {
