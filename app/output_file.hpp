@@ -6,8 +6,8 @@
 // keeps what it wrote as FILE.partial; a file at the name from an earlier
 // run is then removed, so it cannot pass for this run's.
 //
-// A name that is a device or a pipe (/dev/null, /dev/stdout, a FIFO) is
-// written directly; a symbolic link is written through (its target is
+// A name that is a device or a pipe (/dev/null, a FIFO) or lies in /dev or
+// /proc (/dev/stdout) is written directly; a symbolic link is written through (its target is
 // replaced, the link kept).
 #pragma once
 
@@ -96,10 +96,14 @@ class OutputFile {
         namespace fs = std::filesystem;
         std::error_code ec;
         final_ = path_;
-        if (fs::is_symlink(path_, ec)) final_ = fs::weakly_canonical(path_, ec).string();
+        // /dev/stdout and the like are written as they are, whatever they
+        // lead to (a pipe, a terminal, the file the shell redirected to).
+        const bool device_name = path_.rfind("/dev/", 0) == 0 || path_.rfind("/proc/", 0) == 0;
+        if (!device_name && fs::is_symlink(path_, ec))
+            final_ = fs::weakly_canonical(path_, ec).string();
         if (ec) final_ = path_;
         const auto st = fs::status(final_, ec);
-        direct_ = !ec && fs::exists(st) && !fs::is_regular_file(st);
+        direct_ = device_name || (!ec && fs::exists(st) && !fs::is_regular_file(st));
         if (!direct_ && fs::is_directory(st)) throw OutputError(path_, "it is a directory");
         if (direct_) {
             fd_ = ::open(final_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);

@@ -98,17 +98,18 @@ void BM_StartupFloor(benchmark::State& state) {
 void BM_ParaloadVersion(benchmark::State& state) {
     spawn_benchmark(state, {kParaload, "--version"});
 }
-// The listing on standard output, as `paraload run` writes it by default.
+// The listing written (to /dev/null: `paraload run` writes none unless asked).
 void BM_ParaloadRunSample1973(benchmark::State& state) {
-    spawn_benchmark(state, {kParaload, "run", "--quiet", kDeck});
+    spawn_benchmark(state, {kParaload, "run", "--quiet", kDeck, "--listing", "/dev/null"});
 }
 void BM_ParaloadRunSampleManual(benchmark::State& state) {
-    spawn_benchmark(state, {kParaload, "run", "--quiet", "--equations", "manual", kDeck});
+    spawn_benchmark(state, {kParaload, "run", "--quiet", "--equations", "manual", kDeck,
+                            "--listing", "/dev/null"});
 }
 // Listing, CSV and JSON summary all written.
 void BM_ParaloadRunSampleAllOutputs(benchmark::State& state) {
-    spawn_benchmark(state, {kParaload, "run", "--quiet", kDeck, "--csv", "/dev/null", "--summary",
-                            "/dev/null"});
+    spawn_benchmark(state, {kParaload, "run", "--quiet", kDeck, "--listing", "/dev/null", "--csv",
+                            "/dev/null", "--summary", "/dev/null"});
 }
 
 // The parts of the command in-process (warm): reading the deck, the run,
