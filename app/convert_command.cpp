@@ -1,4 +1,5 @@
 // paraload convert: a 1973 card deck to a TOML case file (every run).
+#include <cerrno>
 #include <iostream>
 
 #include "commands.hpp"
@@ -13,7 +14,8 @@ int convert_command(const ConvertArgs& a) {
     const Deck deck = read_deck_file(a.deck);
     const std::string text = convert_deck_to_toml(deck);
     if (a.output.empty() || a.output == "-") {
-        std::cout << text;
+        std::cout << text << std::flush;
+        if (!std::cout) throw OutputError("standard output", os_reason(errno));
         return kExitOk;
     }
     check_distinct({{{"the deck", a.deck}, identity_of(a.deck)}}, {{"-o", a.output}});

@@ -164,6 +164,38 @@ TEST_F(CliSafety, AFullDeviceStopsTheRunWithTheOsReason) {
     EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
 }
 
+TEST_F(CliSafety, AFullDiskStopsTheRunAndLeavesNothingAtTheNames) {
+    // A 64 kB tmpfs, far less than the listing and CSV: root only.
+    if (::geteuid() != 0) GTEST_SKIP() << "mounting a tmpfs needs root";
+    fs::create_directories(path("disk"));
+    if (std::system(
+            ("mount -t tmpfs -o size=64k tmpfs " + path("disk") + " 2>/dev/null").c_str()) != 0)
+        GTEST_SKIP() << "cannot mount a tmpfs here";
+    struct Unmount {
+        std::string dir;
+        ~Unmount() { std::system(("umount " + dir).c_str()); }
+    } unmount{path("disk")};
+    std::ofstream(path("disk/s.csv")) << "an earlier run's output\n";
+    const Outcome o =
+        run("run " + kData +
+            "sample.deck -q --csv disk/s.csv --listing disk/s.lst --summary disk/s.json");
+    EXPECT_EQ(o.status, 5) << o.err;
+    EXPECT_NE(o.err.find(": No space left on device"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("cannot write disk/s."), std::string::npos) << o.err;
+    EXPECT_TRUE(fs::is_empty(path("disk")));  // no file, no temporary, no partial
+}
+
+TEST_F(CliSafety, ConvertToAFullStandardOutputFails) {
+    if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+    const std::string cmd = std::string(PARALOAD_EXECUTABLE) + " convert " + kData +
+                            "sample.deck >/dev/full 2>" + path("err.txt");
+    const int raw = std::system(cmd.c_str());
+    EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 5);
+    EXPECT_NE(slurp(path("err.txt")).find("standard output: No space left on device"),
+              std::string::npos)
+        << slurp(path("err.txt"));
+}
+
 TEST_F(CliSafety, AWriteCutShortLeavesNothingAtTheName) {
     // The file size limit (SIGXFSZ ignored, as a full disk fails a write):
     // 20 blocks of 512 bytes, far less than the sample's CSV.
