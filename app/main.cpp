@@ -45,9 +45,10 @@ CLI::Validator positive_finite(const std::string& name) {
                 used = 0;
             }
             if (used == 0 || used != s.size())
-                return name + ": expected a positive, finite number (such as 1e-6), found '" + s +
-                       "'";
-            if (auto problem = paraload::positive_finite_problem(name, v)) return *problem;
+                return "expected a positive, finite number (such as 1e-6), found '" + s + "'";
+            // CLI11 puts the option's name in front.
+            if (auto problem = paraload::positive_finite_problem(name, v))
+                return problem->substr(name.size() + 2);
             return "";
         },
         "POSITIVE");

@@ -109,15 +109,15 @@ inline std::optional<std::string> program_missing(const std::string& program) {
 }
 
 // Why the plots' folder cannot be used (a file of that name, a folder that
-// cannot be made or written), or nothing.
+// cannot be made or written: "it exists and is not a folder"), or nothing.
 inline std::optional<std::string> plots_folder_problem(const std::string& dir) {
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::path p = dir.empty() ? fs::path(".") : fs::path(dir);
     const auto st = fs::status(p, ec);
     if (fs::exists(st)) {
-        if (!fs::is_directory(st)) return dir + " exists and is not a folder";
-        if (::access(p.c_str(), W_OK | X_OK) != 0) return dir + ": " + std::strerror(errno);
+        if (!fs::is_directory(st)) return "it exists and is not a folder";
+        if (::access(p.c_str(), W_OK | X_OK) != 0) return std::strerror(errno);
         return std::nullopt;
     }
     // Made at the end: its nearest existing ancestor must be a writable folder.
@@ -125,13 +125,30 @@ inline std::optional<std::string> plots_folder_problem(const std::string& dir) {
         const auto ust = fs::status(up, ec);
         if (fs::exists(ust)) {
             if (!fs::is_directory(ust))
-                return dir + " cannot be made: " + up.string() + " is not a folder";
+                return "it cannot be made: " + up.string() + " is not a folder";
             if (::access(up.c_str(), W_OK | X_OK) != 0)
-                return dir + " cannot be made in " + up.string() + ": " + std::strerror(errno);
+                return "it cannot be made in " + up.string() + ": " + std::strerror(errno);
             return std::nullopt;
         }
-        if (up == up.parent_path()) return dir + " cannot be made";
+        if (up == up.parent_path()) return std::string("it cannot be made");
     }
+}
+
+// Makes the plots' folder and a file in it (removed at once), so that a
+// folder that cannot be written, even by root (a read-only file system), is
+// found before the run; the reason, or nothing.
+inline std::optional<std::string> prepare_plots_folder(const std::string& dir) {
+    if (auto problem = plots_folder_problem(dir)) return problem;
+    std::error_code ec;
+    const std::filesystem::path root(dir.empty() ? "." : dir);
+    std::filesystem::create_directories(root, ec);
+    if (ec) return "it cannot be made: " + ec.message();
+    std::string probe = (root / ".paraload-probe.XXXXXX").string();
+    const int fd = ::mkstemp(probe.data());
+    if (fd < 0) return std::strerror(errno);
+    ::close(fd);
+    ::unlink(probe.c_str());
+    return std::nullopt;
 }
 
 // The files write_plots() makes for run N (io/output/plots.hpp).

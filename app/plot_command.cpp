@@ -12,8 +12,8 @@ namespace paraload::app {
 
 int plot_command(const PlotArgs& a) {
     const std::vector<PlotData> runs = read_run_csv(a.csv);
-    if (auto problem = plots_folder_problem(a.output_dir))
-        throw OutputError(a.output_dir, *problem);
+    if (auto problem = prepare_plots_folder(a.output_dir))
+        throw OutputError("the plots into " + a.output_dir, *problem);
     if (auto missing = program_missing(PlotOptions{}.gnuplot))
         throw PlotError("gnuplot is needed to draw the plots and cannot be run (" + *missing +
                         "; install gnuplot, e.g. the Debian package gnuplot-nox)");

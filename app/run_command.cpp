@@ -138,19 +138,19 @@ void check_outputs(const Job& job, const CaseOutputs& outputs, const RunArgs& a)
         files.push_back({what(a.listing, "--listing", "outputs.listing"), outputs.listing});
     if (!outputs.summary.empty())
         files.push_back({what(a.summary, "--summary", "outputs.summary"), outputs.summary});
-    if (!outputs.plots.empty()) {
-        const std::string option = what(a.plots, "--plots", "outputs.plots");
-        if (auto problem = plots_folder_problem(outputs.plots))
-            throw OutputError(outputs.plots, *problem);
-        if (auto missing = program_missing(PlotOptions{}.gnuplot))
-            throw PlotError(option + " " + outputs.plots +
-                            ": gnuplot is needed to draw the plots and cannot be run (" + *missing +
-                            "; install gnuplot, e.g. the Debian package gnuplot-nox)");
+    const std::string plots_option = what(a.plots, "--plots", "outputs.plots");
+    if (!outputs.plots.empty())
         for (int run = 1; run <= static_cast<int>(job.runs.size()); ++run)
             for (const std::string& f : plot_files(outputs.plots, run))
-                files.push_back({option + " file", f});
-    }
+                files.push_back({plots_option + " file", f});
     check_distinct({{{"the input file", job.name}, job.input}}, files);
+    if (outputs.plots.empty()) return;
+    if (auto missing = program_missing(PlotOptions{}.gnuplot))
+        throw PlotError(plots_option + " " + outputs.plots +
+                        ": gnuplot is needed to draw the plots and cannot be run (" + *missing +
+                        "; install gnuplot, e.g. the Debian package gnuplot-nox)");
+    if (auto problem = prepare_plots_folder(outputs.plots))
+        throw OutputError("the plots into " + outputs.plots + " (" + plots_option + ")", *problem);
 }
 
 struct OpenOutputs {
@@ -239,7 +239,7 @@ RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const Run
     // should it go on for more, the run stops here.
     int states_after_stop = 0;
     const StepObserver stop_check{[&](double t, const State&, const Evaluation&) {
-        if (stop_requested.load(std::memory_order_relaxed) && ++states_after_stop > 2)
+        if (stop_requested.load(std::memory_order_relaxed) && ++states_after_stop > 16)
             throw RunInterrupted{t};
     }};
     const StepObserver observer =

@@ -290,7 +290,10 @@ TEST_F(CliSafety, PlotsIntoARegularFileAreRefusedBeforeTheRun) {
     std::ofstream(path("plots")) << "not a folder\n";
     const Outcome o = run("run " + kData + "sample.deck -q --csv s.csv --plots plots");
     EXPECT_EQ(o.status, 5) << o.err;
-    EXPECT_NE(o.err.find("plots exists and is not a folder"), std::string::npos) << o.err;
+    EXPECT_NE(
+        o.err.find("cannot write the plots into plots (--plots): it exists and is not a folder"),
+        std::string::npos)
+        << o.err;
     EXPECT_TRUE(files_with("s.csv").empty());
 }
 
