@@ -168,6 +168,7 @@ struct RunOutcome {
     RunSummary summary;
     std::string equations;
     bool failed = false;       // a fatal diagnostic: a numerical failure
+    bool internal = false;     // an exception: no summary
     bool unreliable = false;   // a warning that voids the results
     bool interrupted = false;  // stopped by SIGINT/SIGTERM
     double end_time = 0;       // [s], where it stopped
@@ -314,6 +315,16 @@ int run_command(const RunArgs& a) {
                 std::cerr << job.name << ": run " << number << " interrupted by "
                           << stop_signal_name() << " at T = " << stop.time << " s\n";
                 break;
+            } catch (const OutputError&) {
+                throw;
+            } catch (const std::exception& e) {
+                // A bug met in one run: the others still run.
+                progress.finish();
+                std::cerr << job.name << ": run " << number << ": internal error: " << e.what()
+                          << '\n';
+                RunOutcome broken;
+                broken.failed = broken.internal = true;
+                outcomes.push_back(std::move(broken));
             }
             if (outcomes.back().failed && job.runs.size() > 1)
                 std::cerr << job.name << ": run " << number << " of " << job.runs.size()
@@ -327,7 +338,8 @@ int run_command(const RunArgs& a) {
         }
         if (out.summary) {
             std::vector<RunSummary> summaries;
-            for (const RunOutcome& o : outcomes) summaries.push_back(o.summary);
+            for (const RunOutcome& o : outcomes)
+                if (!o.internal) summaries.push_back(o.summary);
             const bool same = std::all_of(
                 outcomes.begin(), outcomes.end(),
                 [&](const RunOutcome& o) { return o.equations == outcomes[0].equations; });
@@ -344,6 +356,8 @@ int run_command(const RunArgs& a) {
         outcomes.begin(), outcomes.end(), [](const RunOutcome& o) { return o.failed; }));
     const bool unreliable = std::any_of(outcomes.begin(), outcomes.end(),
                                         [](const RunOutcome& o) { return o.unreliable; });
+    const bool internal = std::any_of(outcomes.begin(), outcomes.end(),
+                                      [](const RunOutcome& o) { return o.internal; });
     // Complete unless a signal stopped the command or no run finished: a
     // batch's failed run is in the outputs as far as it went.
     if (interrupted || failed == outcomes.size()) {
@@ -354,7 +368,7 @@ int run_command(const RunArgs& a) {
                                       : "incomplete output left in ")
                       << joined(kept) << '\n';
         if (interrupted) return interrupted_status();
-        return kExitNumericalFailure;
+        return internal ? kExitInternal : kExitNumericalFailure;
     }
     for (OutputFile* f : out.all()) f->commit();
 
@@ -372,6 +386,7 @@ int run_command(const RunArgs& a) {
         }
     }
     if (plots_failed) return kExitOutput;
+    if (internal) return kExitInternal;
     if (failed > 0) {
         std::cerr << job.name << ": " << failed << " of " << outcomes.size()
                   << " runs failed; the others are complete in the outputs\n";
