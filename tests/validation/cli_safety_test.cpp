@@ -307,13 +307,30 @@ TEST_F(CliSafety, PlotsWithoutGnuplotAreRefusedBeforeTheRun) {
 }
 
 TEST_F(CliSafety, PlotsIntoAnUnwritableFolderAreRefusedBeforeTheRun) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
     fs::create_directories(path("locked"));
-    fs::permissions(path("locked"), fs::perms::owner_read | fs::perms::owner_exec);
-    const Outcome o = run("run " + kData + "sample.deck -q --csv s.csv --plots locked/plots");
+    std::string unmount;
+    if (::geteuid() == 0) {
+        // Root writes through permissions: a read-only file system instead.
+        if (std::system(("mount -t tmpfs -o ro,size=64k tmpfs " + path("locked") + " 2>/dev/null")
+                            .c_str()) != 0)
+            GTEST_SKIP() << "cannot mount a read-only tmpfs here";
+        unmount = "umount " + path("locked");
+    } else {
+        fs::permissions(path("locked"), fs::perms::owner_read | fs::perms::owner_exec);
+    }
+    for (const char* plots : {"locked", "locked/plots"}) {
+        const Outcome o =
+            run("run " + kData + "sample.deck -q --csv s.csv --plots " + std::string(plots));
+        EXPECT_EQ(o.status, 5) << plots << ": " << o.err;
+        EXPECT_NE(o.err.find("cannot write the plots into " + std::string(plots)),
+                  std::string::npos)
+            << o.err;
+        EXPECT_TRUE(files_with("s.csv").empty()) << plots;
+    }
+    if (!unmount.empty()) {
+        EXPECT_EQ(std::system(unmount.c_str()), 0);
+    }
     fs::permissions(path("locked"), fs::perms::owner_all);
-    EXPECT_EQ(o.status, 5) << o.err;
-    EXPECT_TRUE(files_with("s.csv").empty());
 }
 
 TEST_F(CliSafety, AFailingGnuplotCostsNoOtherOutput) {
