@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "output_paths.hpp"
+
 namespace paraload::app {
 
 // "cannot write PATH: REASON".
@@ -99,9 +101,7 @@ class OutputFile {
         // /dev/stdout and the like are written as they are, whatever they
         // lead to (a pipe, a terminal, the file the shell redirected to).
         const bool device_name = path_.rfind("/dev/", 0) == 0 || path_.rfind("/proc/", 0) == 0;
-        if (!device_name && fs::is_symlink(path_, ec))
-            final_ = fs::weakly_canonical(path_, ec).string();
-        if (ec) final_ = path_;
+        if (!device_name) final_ = resolve_links(path_);
         const auto st = fs::status(final_, ec);
         direct_ = device_name || (!ec && fs::exists(st) && !fs::is_regular_file(st));
         if (!direct_ && fs::is_directory(st)) throw OutputError(path_, "it is a directory");

@@ -41,11 +41,25 @@ struct FileIdentity {
     bool operator==(const FileIdentity&) const = default;
 };
 
+// The file a symbolic link (or a chain of them, dangling or not) names; a
+// path that is no link, as it is.
+inline std::string resolve_links(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path target = path;
+    for (int hop = 0; hop < 40 && fs::is_symlink(target, ec); ++hop) {
+        const fs::path next = fs::read_symlink(target, ec);
+        if (ec) break;
+        target = next.is_absolute() ? next : target.parent_path() / next;
+    }
+    return target.string();
+}
+
 inline std::optional<FileIdentity> identity_of(const std::string& path) {
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0) return FileIdentity{st.st_dev, st.st_ino, {}};
     namespace fs = std::filesystem;
-    const fs::path p(path);
+    const fs::path p(resolve_links(path));
     const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
     if (::stat(dir.c_str(), &st) != 0) return std::nullopt;
     return FileIdentity{st.st_dev, st.st_ino, p.filename().string()};

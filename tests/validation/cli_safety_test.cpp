@@ -155,6 +155,27 @@ TEST_F(CliSafety, TwoRunsWritingOneCsvAtOnceLeaveOneWholeOutput) {
     EXPECT_TRUE(files_with(".tmp").empty());
 }
 
+TEST_F(CliSafety, OutputsKeepTheirLinksAndUsualPermissions) {
+    fs::create_directories(path("real"));
+    fs::create_symlink(path("real/target.csv"), path("link.csv"));
+    const Outcome o =
+        run("run " + kData + "sample.deck -q --csv link.csv --summary /dev/null", "umask 022; ");
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_TRUE(fs::is_symlink(path("link.csv")));  // written through, not replaced
+    EXPECT_GT(fs::file_size(path("real/target.csv")), 100000u);
+    // 0666 less the umask, as a plain open makes it (not mkstemp's 0600).
+    const auto perms = fs::status(path("real/target.csv")).permissions();
+    EXPECT_EQ(perms & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write |
+                                          fs::perms::group_read | fs::perms::others_read);
+    EXPECT_TRUE(files_with(".tmp").empty());
+    // A dangling link and the file it names are one output.
+    fs::remove(path("real/target.csv"));
+    const Outcome both =
+        run("run " + kData + "sample.deck -q --csv link.csv --listing real/target.csv");
+    EXPECT_EQ(both.status, 2) << both.err;
+    EXPECT_NE(both.err.find("are the same file"), std::string::npos) << both.err;
+}
+
 TEST_F(CliSafety, AFullDeviceStopsTheRunWithTheOsReason) {
     if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
     const Outcome o = run("run " + kData + "sample.deck -q --csv /dev/full");
