@@ -87,7 +87,8 @@ void add_run_options(CLI::App* cmd, RunArgs& run) {
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->check(CLI::Validator(check_switch, "NAME=on|off"));
-    cmd->add_flag("--quiet,-q", run.quiet, "Print no summary on standard error");
+    cmd->add_flag("--quiet,-q", run.quiet,
+                  "Print no summary on standard error (warnings and errors still are)");
     cmd->add_option("--integrator", run.integrator,
                     "rk4: fixed step DT1/DT2 (the default, and the only one, with the 1973 call "
                     "sequence); dopri5: adaptive Dormand-Prince 5(4) with located events (the "
