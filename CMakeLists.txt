@@ -74,7 +74,7 @@ file(READ ${CMAKE_SOURCE_DIR}/examples/sample.deck PARALOAD_DEFAULT_DECK)
 configure_file(app/default_case.hpp.in ${CMAKE_BINARY_DIR}/generated/default_case.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/sample.deck)
 add_executable(paraload app/main.cpp app/run_command.cpp app/convert_command.cpp
-                        app/plot_command.cpp)
+                        app/plot_command.cpp app/schema_command.cpp)
 target_include_directories(paraload PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(paraload PRIVATE paraload_core CLI11::CLI11)
 # The C++ runtime linked in: a run of the sample spends more time starting

@@ -40,4 +40,9 @@ struct PlotArgs {
 };
 int plot_command(const PlotArgs& args);
 
+struct SchemaArgs {
+    bool json = false, markdown = false;
+};
+int schema_command(const SchemaArgs& args);
+
 }  // namespace paraload::app

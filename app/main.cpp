@@ -109,6 +109,12 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     plot_cmd->add_option("-o,--output", plot.output_dir, "The folder for the figures")->required();
 
+    SchemaArgs schema;
+    CLI::App* schema_cmd =
+        app.add_subcommand("schema", "List every input of a case: path, unit, range, FORTRAN name");
+    schema_cmd->add_flag("--json", schema.json, "One JSON object per input");
+    schema_cmd->add_flag("--markdown", schema.markdown, "The key tables of docs/case-format.md");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -118,6 +124,7 @@ int main(int argc, char** argv) {
     try {
         if (*run_cmd) return run_command(run);
         if (*convert_cmd) return convert_command(convert);
+        if (*schema_cmd) return schema_command(schema);
         return plot_command(plot);
     } catch (const paraload::InputError& e) {
         std::cerr << e.what() << '\n';

@@ -44,7 +44,23 @@ const std::map<std::string, std::string>& expected_messages() {
         {"cca_outside_block.deck",
          "card 24:field CCA(3,1): expected 0 outside the table's used block of 2 Mach numbers "
          "(AAM) x 7 angles of attack (AALPE), found 4.85"},
+        {"dt1_longer_than_run.deck",
+         "card 156:field DT1: expected DT1 ≤ TTT - T = 14 s (the integration step under rk4, the "
+         "print spacing under dopri5 and ros34pw2: no longer than the run), found 100"},
         {"dt1_zero.deck", "card 156:field DT1: expected a number > 0, found 0"},
+        {"hhh_above_z.deck",
+         "card 150:field HHH: expected HHH < Z = 6096 m (the end altitude below the start: the run "
+         "would end at once), found 7000"},
+        {"tdtc_negative.deck", "card 156:field TDTC: expected a number ≥ 0, found -1"},
+        {"the_1e10_deg.deck",
+         "card 150:field THE: expected a number in [-360, 360] deg (one turn either way), found "
+         "10000000000"},
+        {"vvg_too_strong.deck",
+         "card 13:field VVG(2): expected a number in [-200, 200] m/s (within 200 m/s: above any "
+         "wind measured (113 m/s)), found 1000000"},
+        {"z_above_atmosphere.deck",
+         "card 150:field Z: expected a number in [-5000, 700000] m (the 1962 U.S. Standard "
+         "Atmosphere, from 5 km below sea level to 700 km), found 1e+12"},
         {"dtp1_fraction.deck",
          "card 156:field DTP1: expected a whole number of steps ≥ 1, found 2.5"},
         {"embedded_blank.deck",

@@ -1,4 +1,4 @@
-#include "paraload/io/case_validation.hpp"
+#include "paraload/input/validation.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -146,8 +146,9 @@ TEST(CaseValidation, ZeroIsAllowedWhereNonNegative) {
     c.riser.damping = 0;
     c.reaction_control = {0, 0, 0, 0};
     c.decelerator.inflation.added_mass[0] = 0;
-    c.initial.altitude = -10;  // below HHH: the run ends at once, allowed
     EXPECT_TRUE(validate_case(c).empty());
+    // An altitude below HHH (the run would end at once) is refused since
+    // issue 12: see InputRanges in input_schema_test.cpp.
 }
 
 TEST(CaseValidation, PrintStepsAtLeastOne) {

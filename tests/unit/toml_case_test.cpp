@@ -65,13 +65,13 @@ mass = 90482.2
 pitch_inertia = 24404760
 reference_area = 12.3561
 reference_length = 3.9624
-aero = { mach = [0], alpha = [0, 3.14159], axial = [[1, 1]], normal = [[0, 1]], moment = [[0, 0]], damping_moment = [[0, 0]] }
+aero = { mach = [0], alpha_unit = "rad", alpha = [0, 3.14159], axial = [[1, 1]], normal = [[0, 1]], moment = [[0, 0]], damping_moment = [[0, 0]] }
 
 [decelerator]
 mass = 2262.055
 reference_length = 46.025
 inflation = { time = [0, 2], area = [2.7871, 371.612], added_mass = [146, 876], pitch_inertia = [566732.76, 566732.76] }
-aero = { mach = [0], alpha = [0, 3.14159], axial = [[0.5, 0]], normal = [[0, 0]], moment = [[0, 0]], damping_moment = [[0, 0]] }
+aero = { mach = [0], alpha_unit = "rad", alpha = [0, 3.14159], axial = [[0.5, 0]], normal = [[0, 0]], moment = [[0, 0]], damping_moment = [[0, 0]] }
 
 [riser]
 length = 15.24
@@ -92,10 +92,10 @@ skirt_span = 30.48
 
 [initial]
 altitude = 6096
-pitch = 1.5707963267948966
+pitch = "1.5707963267948966 rad"
 speed = 187.452
-flight_path = -1.3264502315156903
-decelerator = { pitch = -1.3264502315156903, flight_path = -1.3264502315156903, speed = 187.452 }
+flight_path = "-1.3264502315156903 rad"
+decelerator = { pitch = "-1.3264502315156903 rad", flight_path = "-1.3264502315156903 rad", speed = 187.452 }
 
 [run]
 step = 0.025
@@ -318,7 +318,8 @@ TEST(TomlCase, UnitsOnValuesAndOnArrays) {
                  "area_unit = \"ft^2\", area = [30, 4000]");
     text.replace(text.find("added_mass = [146, 876]"), 23,
                  "added_mass = [\"10 slug\", \"876 kg\"]");
-    text.replace(text.find("alpha = [0, 3.14159], axial = [[1, 1]]"), 20,
+    const std::string radians = "alpha_unit = \"rad\", alpha = [0, 3.14159]";
+    text.replace(text.find(radians + ", axial = [[1, 1]]"), radians.size(),
                  "alpha_unit = \"deg\", alpha = [0, 180]");
     text += "step_switch_time = \"1 s\"\n";
     const Case c = parse(text).runs.at(0).input;
@@ -368,7 +369,7 @@ TEST(TomlCase, RunsOverrideTheTopLevel) {
 initial.altitude = "10000 ft"
 titles.condition = "LOWER"
 model.elastic_suspension = true
-forebody.aero.alpha = [0, 1]
+forebody.aero.alpha = ["0 rad", "1 rad"]
 decelerator.inflation = { time = [0, 1, 3], area = [1, 2, 3], added_mass = [0, 0, 0], pitch_inertia = [5, 5, 5] }
 )";
     const CaseFile f = parse(text);
@@ -397,9 +398,10 @@ decelerator.inflation = { time = [0, 1, 3], area = [1, 2, 3], added_mass = [0, 0
 // without one is in SI even where the top level's has a unit.
 TEST(TomlCase, AnArraysUnitIsTheOneBesideIt) {
     std::string text = kMinimal;
-    text.replace(text.find("alpha = [0, 3.14159], axial = [[1, 1]]"), 20,
+    const std::string radians = "alpha_unit = \"rad\", alpha = [0, 3.14159]";
+    text.replace(text.find(radians + ", axial = [[1, 1]]"), radians.size(),
                  "alpha_unit = \"deg\", alpha = [0, 180]");
-    text += "\n[[runs]]\n\n[[runs]]\nforebody.aero.alpha = [0, 1]\n";
+    text += "\n[[runs]]\n\n[[runs]]\nforebody.aero.alpha = [\"0 rad\", \"1 rad\"]\n";
     const CaseFile f = parse(text);
     ASSERT_EQ(f.runs.size(), 2u);
     EXPECT_EQ(f.runs[0].input.forebody.aero.axial.alpha, (std::vector<double>{0, 180 * kRad}));
@@ -536,6 +538,22 @@ const std::map<std::string, std::string>& expected_messages() {
         {"alpha_over_180.toml",
          "line 29: forebody.aero.alpha[7]: expected an angle of attack in [0, 180] degrees, found "
          "190"},
+        {"altitude_out_of_range.toml",
+         "line 101: initial.altitude: expected a number in [-5000, 700000] m (the 1962 U.S. "
+         "Standard Atmosphere, from 5 km below sea level to 700 km), found 4000000 (in m; the file "
+         "gives \"4000 km\")"},
+        {"angle_without_unit.toml",
+         "line 104: initial.pitch: expected an angle with its unit (such as \"90 deg\" or \"1.571 "
+         "rad\"), found the bare number 90"},
+        {"inflation_after_start.toml",
+         "line 50: decelerator.inflation.time[1]: expected TTI(1) ≤ T = 0 s (the inflation "
+         "schedule must cover the start of the run), found 0.5"},
+        {"initial_angle_huge.toml",
+         "line 104: initial.pitch: expected a number in [-360, 360] deg (one turn either way), "
+         "found 10000000000"},
+        {"step_longer_than_run.toml",
+         "line 108: run.step: expected DT1 ≤ TTT - T = 14 s (the integration step under rk4, the "
+         "print spacing under dopri5 and ros34pw2: no longer than the run), found 100"},
         {"array_length.toml",
          "line 47: decelerator.inflation.area: expected 7 values (one per point of "
          "decelerator.inflation.time), found 6"},
@@ -562,10 +580,12 @@ const std::map<std::string, std::string>& expected_messages() {
          "line 80: bridle.leg2_stiffness: expected a number > 0, found -5837561.17488 (in N/m; the "
          "file gives \"-400000 lbf/ft\")"},
         {"no_unit.toml",
-         "line 67: riser.length: expected a length in m, ft or in (such as \"50 ft\"), found "
+         "line 67: riser.length: expected a length in m, ft, in, km or mm (such as \"50 ft\"), "
+         "found "
          "\"50\" without a unit (write a bare number, without quotes, for m)"},
         {"not_a_number.toml",
-         "line 85: suspension_lines.skirt_span: expected a length in m, ft or in (such as \"50 "
+         "line 85: suspension_lines.skirt_span: expected a length in m, ft, in, km or mm (such as "
+         "\"50 "
          "ft\"), found \"one hundred ft\", which does not start with a number"},
         {"not_a_table.toml",
          "line 9: suspension_lines: expected a table of keys (a [suspension_lines] section or { "
@@ -608,10 +628,12 @@ const std::map<std::string, std::string>& expected_messages() {
          "reference_area, reference_length, cg_offset, aero), found the unknown key \"cg_ofset\" "
          "(did you mean \"cg_offset\"?)"},
         {"unknown_unit.toml",
-         "line 23: forebody.reference_length: expected a length in m, ft or in (such as \"50 "
+         "line 23: forebody.reference_length: expected a length in m, ft, in, km or mm (such as "
+         "\"50 "
          "ft\"), found \"13 feet\", whose unit \"feet\" is unknown"},
         {"wrong_dimension.toml",
-         "line 75: bridle.leg1_length: expected a length in m, ft or in (such as \"50 ft\"), found "
+         "line 75: bridle.leg1_length: expected a length in m, ft, in, km or mm (such as \"50 "
+         "ft\"), found "
          "\"120 lbf\", which is a force"},
         {"wrong_type.toml",
          "line 20: forebody.mass: expected a mass in kg, lbm or slug (such as \"6200 slug\"), "

@@ -1,6 +1,6 @@
-// Units of the case files (src/paraload/io/units.hpp): exact factors, the
+// Units of the case files (src/paraload/input/units.hpp): exact factors, the
 // accepted spellings, and the refusals.
-#include "paraload/io/units.hpp"
+#include "paraload/input/units.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -45,6 +45,29 @@ TEST(Units, ExactFactors) {
     EXPECT_EQ(si("1 lbf*ft", Dimension::torque), 4.4482216152605 * 0.3048);
     EXPECT_EQ(si("1 deg", Dimension::angle), std::numbers::pi / 180.0);
     EXPECT_EQ(si("1 deg/s", Dimension::angular_rate), std::numbers::pi / 180.0);
+}
+
+// Issue 12: these were refused.
+TEST(Units, MetricMultiplesTheDegreeSignAndFeetSquared) {
+    EXPECT_EQ(si("2 km", Dimension::length), 2000.0);
+    EXPECT_EQ(si("5 mm", Dimension::length), 5 * 0.001);
+    EXPECT_EQ(si("2 min", Dimension::time), 120.0);
+    EXPECT_EQ(si("25 ms", Dimension::time), 25 * 0.001);
+    EXPECT_EQ(si("36 km/h", Dimension::speed), 36 * (1000.0 / 3600.0));
+    EXPECT_EQ(si("133 ft^2", Dimension::area), 133 * (0.3048 * 0.3048));
+    EXPECT_EQ(si("133 ft²", Dimension::area), 133 * (0.3048 * 0.3048));
+    EXPECT_EQ(si("-76 °", Dimension::angle), si("-76 deg", Dimension::angle));
+    EXPECT_EQ(si("-76°", Dimension::angle), si("-76 deg", Dimension::angle));
+    EXPECT_EQ(si("5 °/s", Dimension::angular_rate), si("5 deg/s", Dimension::angular_rate));
+    EXPECT_EQ(unit_list(Dimension::time), "s, min or ms");
+    EXPECT_EQ(unit_list(Dimension::speed), "m/s, ft/s, kt or km/h");
+}
+
+TEST(Units, AHugeValueIsNotEchoedWhole) {
+    const std::string huge = "1" + std::string(5000, '0') + " m";
+    const std::string e = error(huge, Dimension::length);
+    EXPECT_LT(e.size(), 200u) << e;
+    EXPECT_NE(e.find("…"), std::string::npos) << e;
 }
 
 TEST(Units, SiUnitsAreIdentity) {
@@ -103,35 +126,40 @@ TEST(Units, EveryUnitIsFoundByItsNameWithItsDimension) {
     EXPECT_EQ(si_unit(Dimension::inertia), "kg·m²");
     EXPECT_EQ(si_unit(Dimension::damping), "N·s/m");
     EXPECT_EQ(si_unit(Dimension::dimensionless), "");
-    EXPECT_EQ(unit_list(Dimension::length), "m, ft or in");
+    EXPECT_EQ(unit_list(Dimension::length), "m, ft, in, km or mm");
     EXPECT_EQ(unit_list(Dimension::angle), "rad or deg");
 }
 
 TEST(Units, UnknownUnit) {
-    EXPECT_EQ(error("50 furlong", Dimension::length),
-              "expected a length in m, ft or in (such as \"50 ft\"), found \"50 furlong\", whose "
-              "unit \"furlong\" is unknown");
+    EXPECT_EQ(
+        error("50 furlong", Dimension::length),
+        "expected a length in m, ft, in, km or mm (such as \"50 ft\"), found \"50 furlong\", whose "
+        "unit \"furlong\" is unknown");
 }
 
 TEST(Units, WrongDimension) {
-    EXPECT_EQ(error("50 s", Dimension::length),
-              "expected a length in m, ft or in (such as \"50 ft\"), found \"50 s\", which is a "
-              "time");
+    EXPECT_EQ(
+        error("50 s", Dimension::length),
+        "expected a length in m, ft, in, km or mm (such as \"50 ft\"), found \"50 s\", which is a "
+        "time");
     EXPECT_EQ(error("9 deg", Dimension::angular_rate),
               "expected an angular rate in rad/s or deg/s (such as \"9 deg/s\"), found \"9 deg\", "
               "which is an angle");
 }
 
 TEST(Units, NoNumberOrNoUnit) {
-    EXPECT_EQ(error("fifty ft", Dimension::length),
-              "expected a length in m, ft or in (such as \"50 ft\"), found \"fifty ft\", which "
-              "does not start with a number");
-    EXPECT_EQ(error("50", Dimension::length),
-              "expected a length in m, ft or in (such as \"50 ft\"), found \"50\" without a unit "
-              "(write a bare number, without quotes, for m)");
-    EXPECT_EQ(error("inf m", Dimension::length),
-              "expected a length in m, ft or in (such as \"50 ft\"), found \"inf m\", whose "
-              "number is not finite");
+    EXPECT_EQ(
+        error("fifty ft", Dimension::length),
+        "expected a length in m, ft, in, km or mm (such as \"50 ft\"), found \"fifty ft\", which "
+        "does not start with a number");
+    EXPECT_EQ(
+        error("50", Dimension::length),
+        "expected a length in m, ft, in, km or mm (such as \"50 ft\"), found \"50\" without a unit "
+        "(write a bare number, without quotes, for m)");
+    EXPECT_EQ(
+        error("inf m", Dimension::length),
+        "expected a length in m, ft, in, km or mm (such as \"50 ft\"), found \"inf m\", whose "
+        "number is not finite");
     EXPECT_EQ(error("0.5", Dimension::dimensionless),
               "expected a number (without quotes: this quantity has no unit), found the string "
               "\"0.5\"");

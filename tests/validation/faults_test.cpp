@@ -47,8 +47,8 @@
 #include <unistd.h>
 
 #include "paraload/dynamics/model.hpp"
+#include "paraload/input/validation.hpp"
 #include "paraload/integrate/integrator_settings.hpp"
-#include "paraload/io/case_validation.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
 #include "paraload/io/output/listing_writer.hpp"
 #include "paraload/run/run_control.hpp"
@@ -273,8 +273,11 @@ TEST_P(Singular, ForebodyMassMatrixStopsTheRunAtTheStart) {
     const auto problems = validate_case(c);
     ASSERT_EQ(problems.size(), 1u);
     EXPECT_EQ(problems[0].field, "IY");
-
-    const Model m = build_model(c, ModelOptions::for_set(GetParam()));
+    // build_model() refuses such a case; the run's own guard is reached by
+    // a model whose input is changed after it was built.
+    EXPECT_THROW(build_model(c, ModelOptions::for_set(GetParam())), InputError);
+    Model m = build_model(sample_case(), ModelOptions::for_set(GetParam()));
+    m.input.forebody = c.forebody;
     const RunResult r = run_case(m, 1);
     EXPECT_EQ(r.end_reason, EndReason::numerical_failure);
     EXPECT_EQ(r.final_block, -1);

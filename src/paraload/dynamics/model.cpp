@@ -1,6 +1,7 @@
 #include "paraload/dynamics/model.hpp"
 
 #include "paraload/aero/aerodynamic_coefficients.hpp"
+#include "paraload/input/validation.hpp"
 #include "paraload/tether/spring_law.hpp"
 
 #include <limits>
@@ -26,6 +27,12 @@ void use_listing_degrees(Case& c) {
 }  // namespace
 
 Model build_model(const Case& c, const ModelOptions& options) {
+    // A case that would not validate is never built (the geometry below
+    // assumes its triangles, the spring law a first tension point, ...).
+    if (auto problems = validate_case(c); !problems.empty()) {
+        for (auto& p : problems) p.file = c.origin.file;
+        throw InputError(std::move(problems));
+    }
     Model m;
     m.input = c;
     m.options = options;

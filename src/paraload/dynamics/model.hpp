@@ -29,6 +29,8 @@ struct Model {
     bool decelerator_tables_share_grid = false;
 };
 
+// Throws InputError (the problems of validate_case()) for a case that would
+// not validate.
 Model build_model(const Case& c, const ModelOptions& options);
 
 // BRIDLE's initial printout.

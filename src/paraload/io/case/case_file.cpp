@@ -14,15 +14,16 @@
 #include <fstream>
 #include <initializer_list>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
 
 #include "paraload/io/case/toml_library.hpp"
 
+#include "paraload/input/units.hpp"
+#include "paraload/input/validation.hpp"
 #include "paraload/io/case/case_keys.hpp"
-#include "paraload/io/case_validation.hpp"
-#include "paraload/io/units.hpp"
 
 namespace paraload {
 
@@ -55,9 +56,7 @@ std::string shortest(double v) {
 }
 
 std::string quote_text(std::string_view s) {
-    std::string q(s.substr(0, 60));
-    if (s.size() > 60) q += "...";
-    return "\"" + q + "\"";
+    return "\"" + clip(s) + "\"";
 }
 
 int line_of(const toml::node& n) {
@@ -261,6 +260,32 @@ class RunReader {
         add(l.line, l.display, "expected " + expected + ", found no value (the key is required)");
     }
 
+    static bool angular(Dimension d) {
+        return d == Dimension::angle || d == Dimension::angular_rate;
+    }
+
+    static std::string last_key(std::string_view path) {
+        return std::string(path.substr(path.rfind('.') + 1));
+    }
+
+    // A bare number for an angle or an angular rate: radians or degrees?
+    // Both are common, and a wrong guess is a factor of 57: refused.
+    static std::string bare_angle(Dimension d, double v, const std::string& array = {}) {
+        const bool rate = d == Dimension::angular_rate;
+        const std::string deg = rate ? "deg/s" : "deg";
+        const std::string rad = rate ? "rad/s" : "rad";
+        const std::string n = shortest(v);
+        char in_rad[32];
+        std::snprintf(in_rad, sizeof in_rad, "%.4g", v * std::numbers::pi / 180);
+        std::string message = "expected " + std::string(dimension_name(d)) +
+                              " with its unit (such as \"" + n + " " + deg + "\" or \"" + in_rad +
+                              " " + rad + "\"), found the bare number " + n;
+        if (!array.empty())
+            message +=
+                " (or give the array's unit beside it: " + array + "_unit = \"" + deg + "\")";
+        return message;
+    }
+
     static Dimension dimension(std::string_view path) {
         const CaseKey* k = case_key_at(path);
         return k ? k->dimension : Dimension::dimensionless;
@@ -300,7 +325,12 @@ class RunReader {
             missing(l, path, expected_quantity(dim));
             return 0;
         }
-        if (const auto v = number_of(*l.node)) return *v;
+        if (const auto v = number_of(*l.node)) {
+            if (!angular(dim)) return *v;
+            add(l.line, l.display, bare_angle(dim, *v));
+            bad(path);
+            return 0;
+        }
         if (const auto* s = l.node->as_string()) {
             const auto q = parse_quantity(s->get(), dim);
             if (q.si) return *q.si;
@@ -375,6 +405,11 @@ class RunReader {
             const std::string at = l.display + "[" + std::to_string(i + 1) + "]";
             if (const auto v = number_of(e)) {
                 out.push_back(unit ? *v * unit->factor : *v);
+                if (unit == nullptr && angular(dim)) {
+                    // One message for the array: its first bare element.
+                    if (ok) add(line_of(e), at, bare_angle(dim, *v, last_key(path)));
+                    ok = false;
+                }
                 continue;
             }
             ok = false;
@@ -953,10 +988,10 @@ class FileReader {
                 best_distance = d;
             }
         }
-        const std::string display = prefix + (parent.empty() ? key : parent + "." + key);
+        const std::string display = clip(prefix + (parent.empty() ? key : parent + "." + key));
         add(line, display,
             "expected " + (parent.empty() ? std::string("a top-level key") : "a key of " + parent) +
-                " (" + list + "), found the unknown key \"" + key + "\"" +
+                " (" + list + "), found the unknown key \"" + clip(key) + "\"" +
                 (best.empty() ? "" : " (did you mean \"" + best + "\"?)"));
     }
 

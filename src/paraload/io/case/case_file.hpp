@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "paraload/case.hpp"
+#include "paraload/input/input_error.hpp"
 #include "paraload/integrate/integrator_settings.hpp"
-#include "paraload/io/input_error.hpp"
 #include "paraload/model_options.hpp"
 
 namespace paraload {

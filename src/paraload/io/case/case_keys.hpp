@@ -1,13 +1,12 @@
 // The keys of a TOML case file that hold a deck input: each key's path, the
-// manual's FORTRAN name and its dimension. Shared by the reader (dimensions,
-// and the key path of a validate_case() problem), the converter (the comment
-// beside each key) and docs/case-format.md.
+// manual's FORTRAN name and its dimension, a view of the input schema
+// (paraload/input/schema.hpp) in the order of the deck's cards.
 #pragma once
 
 #include <string_view>
 #include <vector>
 
-#include "paraload/io/units.hpp"
+#include "paraload/input/units.hpp"
 
 namespace paraload {
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "paraload/io/case/case_keys.hpp"
+#include "paraload/input/schema.hpp"
 #include "paraload/model_options.hpp"
 
 namespace paraload {
@@ -67,11 +67,16 @@ struct Section {
 };
 
 std::string comment_for(const std::string& path, const std::string& unit) {
-    const CaseKey* k = case_key_at(path);
-    if (k == nullptr) return {};
-    std::string c(k->fortran);
+    const InputRow* r = find_input(path);
+    if (r == nullptr) return {};
+    std::string c(r->fortran);
     if (!unit.empty()) c += " [" + unit + "]";
-    return c + " " + std::string(k->meaning);
+    return c + " " + std::string(r->comment);
+}
+
+Dimension dimension_at(const std::string& path) {
+    const InputRow* r = find_input(path);
+    return r ? r->dimension : Dimension::dimensionless;
 }
 
 std::string join_array(const std::vector<std::string>& items) {
@@ -120,14 +125,22 @@ class Builder {
     }
 
     void quantity(const std::string& key, double value) {
-        const CaseKey* k = case_key_at(path(key));
-        const Dimension dim = k ? k->dimension : Dimension::dimensionless;
+        const Dimension dim = dimension_at(path(key));
         if (dim == Dimension::angle || dim == Dimension::angular_rate) {
-            const std::string unit = dim == Dimension::angle ? "deg" : "deg/s";
+            // Always with a unit: a bare number is refused for an angle.
+            const bool angle = dim == Dimension::angle;
+            const std::string unit = angle ? "deg" : "deg/s";
             if (const auto d = degrees(value)) {
                 add({key, "\"" + *d + " " + unit + "\"", {}, comment_for(path(key), unit), false});
-                return;
+            } else {
+                const std::string rad = angle ? "rad" : "rad/s";
+                add({key,
+                     "\"" + toml_number(value) + " " + rad + "\"",
+                     {},
+                     comment_for(path(key), rad),
+                     false});
             }
+            return;
         }
         add({key,
              toml_number(value),
@@ -143,8 +156,7 @@ class Builder {
         std::vector<std::vector<std::string>> texts;
         std::vector<std::string> unit_keys, comment_units;
         for (const auto& [key, values] : arrays) {
-            const CaseKey* k = case_key_at(path(key));
-            const Dimension dim = k ? k->dimension : Dimension::dimensionless;
+            const Dimension dim = dimension_at(path(key));
             std::vector<std::string> t;
             bool in_degrees = dim == Dimension::angle && !values.empty();
             for (std::size_t i = 0; in_degrees && i < values.size(); ++i) {
@@ -154,7 +166,10 @@ class Builder {
             }
             if (!in_degrees) t = numbers(values);
             texts.push_back(std::move(t));
-            unit_keys.push_back(in_degrees ? "deg" : "");
+            // Angles always carry a unit (radians when not every value has
+            // an exact degree value).
+            const bool in_radians = dim == Dimension::angle && !in_degrees;
+            unit_keys.push_back(in_degrees ? "deg" : in_radians ? "rad" : "");
             comment_units.push_back(in_degrees ? "deg" : std::string(si_unit(dim)));
         }
         const auto lines = aligned(texts);
@@ -197,106 +212,42 @@ class Builder {
     void add(Entry e) { sections.back().entries.push_back(std::move(e)); }
 };
 
+// The schema's rows in file order: each in its section, the columns of one
+// table (an abscissa and the columns against it) written side by side.
 std::vector<Section> sections_of(const Case& c) {
     Builder b;
-    b.section("titles");
-    b.text("atmosphere", c.titles.atmosphere);
-    b.text("time_title", c.titles.time_title);
-    b.text("area_title", c.titles.area_title);
-    b.text("header", c.titles.header);
-    b.text("condition", c.titles.condition);
-
-    const auto aero = [&](const std::string& body, const AeroTables& a) {
-        b.section(body + ".aero");
-        b.series({{"mach", a.axial.mach}});
-        b.series({{"alpha", a.axial.alpha}});
-        b.grid("axial", a.axial);
-        b.grid("normal", a.normal);
-        b.grid("moment", a.moment);
-        b.grid("damping_moment", a.damping_moment);
-    };
-
-    const auto& fb = c.forebody;
-    b.section("forebody");
-    b.quantity("mass", fb.mass);
-    b.quantity("pitch_inertia", fb.pitch_inertia);
-    b.quantity("reference_area", fb.reference_area);
-    b.quantity("reference_length", fb.reference_length);
-    b.quantity("cg_offset.axial", fb.cg_axial);
-    b.quantity("cg_offset.lateral", fb.cg_lateral);
-    aero("forebody", fb.aero);
-
-    const auto& dc = c.decelerator;
-    b.section("decelerator");
-    b.quantity("mass", dc.mass);
-    b.quantity("reference_length", dc.reference_length);
-    b.quantity("deck_only.pitch_inertia", dc.pitch_inertia_input);
-    b.quantity("deck_only.confluence_offset", dc.confluence_offset_input);
-    b.quantity("deck_only.inflation_duration", dc.inflation_duration);
-    b.quantity("deck_only.inflation_start", dc.inflation_start);
-    b.section("decelerator.inflation");
-    b.series({{"time", dc.inflation.time},
-              {"area", dc.inflation.area},
-              {"added_mass", dc.inflation.added_mass},
-              {"pitch_inertia", dc.inflation.pitch_inertia}});
-    aero("decelerator", dc.aero);
-
-    b.section("riser");
-    b.quantity("length", c.riser.length);
-    b.quantity("damping", c.riser.damping);
-    b.section("riser.spring_constant");
-    b.series({{"tension", c.riser.spring_constant.x}, {"stiffness", c.riser.spring_constant.y}});
-
-    const auto& br = c.bridle;
-    b.section("bridle");
-    b.quantity("leg1_length", br.leg1_length);
-    b.quantity("leg2_length", br.leg2_length);
-    b.quantity("attach1.axial", br.attach1_axial);
-    b.quantity("attach1.lateral", br.attach1_lateral);
-    b.quantity("attach2.axial", br.attach2_axial);
-    b.quantity("attach2.lateral", br.attach2_lateral);
-    b.quantity("leg1_stiffness", br.leg1_stiffness);
-    b.quantity("leg2_stiffness", br.leg2_stiffness);
-
-    b.section("suspension_lines");
-    b.quantity("line1_length", c.suspension.line1_length);
-    b.quantity("line2_length", c.suspension.line2_length);
-    b.quantity("skirt_span", c.suspension.skirt_span);
-
-    b.section("gust");
-    b.series({{"time", c.gust.x}, {"velocity", c.gust.y}});
-
-    const auto& rc = c.reaction_control;
-    b.section("reaction_control");
-    b.quantity("max_torque", rc.max_torque);
-    b.quantity("rate_on", rc.rate_on);
-    b.quantity("rate_off", rc.rate_off);
-    b.quantity("valve_close_time", rc.valve_close_time);
-
-    const auto& in = c.initial;
-    b.section("initial");
-    b.quantity("range", in.range);
-    b.quantity("altitude", in.altitude);
-    b.quantity("pitch", in.pitch);
-    b.quantity("pitch_rate", in.pitch_rate);
-    b.quantity("speed", in.speed);
-    b.quantity("flight_path", in.flight_path);
-    b.section("initial.decelerator");
-    b.quantity("pitch", in.decel_pitch);
-    b.quantity("flight_path", in.decel_flight_path);
-    b.quantity("speed", in.decel_speed);
-    b.quantity("pitch_rate", in.decel_pitch_rate);
-
-    const auto& r = c.run;
-    b.section("run");
-    b.quantity("start_time", r.start_time);
-    b.quantity("step", r.step1);
-    b.quantity("step_after_switch", r.step2);
-    b.count("print_every", r.print_every1);
-    b.count("print_every_after_switch", r.print_every2);
-    b.quantity("step_switch_time", r.step_switch_time);
-    b.quantity("end_time", r.end_time);
-    b.quantity("end_altitude", r.end_altitude);
+    Case& m = const_cast<Case&>(c);  // read only: the access is by reference
+    const auto& rows = input_schema();
+    for (std::size_t i = 0; i < rows.size();) {
+        const InputRow& r = rows[i];
+        const std::string section(section_of(r));
+        if (b.sections.empty() || b.sections.back().name != section) b.section(section);
+        const std::string key(r.path.substr(section.size() + 1));
+        ++i;
+        switch (r.kind) {
+            case InputKind::text:
+                b.text(key, r.access.text(m));
+                break;
+            case InputKind::real:
+                b.quantity(key, r.access.real(m));
+                break;
+            case InputKind::integer:
+                b.count(key, r.access.integer(m));
+                break;
+            case InputKind::grid:
+                b.grid(key, r.access.grid(m));
+                break;
+            case InputKind::column: {
+                std::vector<std::pair<std::string, std::vector<double>>> table{
+                    {key, r.access.column(m)}};
+                for (; i < rows.size() && rows[i].abscissa == r.path; ++i)
+                    table.emplace_back(std::string(rows[i].path.substr(section.size() + 1)),
+                                       rows[i].access.column(m));
+                b.series(table);
+                break;
+            }
+        }
+    }
     return b.sections;
 }
 

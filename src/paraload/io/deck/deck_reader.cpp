@@ -16,7 +16,7 @@
 #include <sstream>
 #include <utility>
 
-#include "paraload/io/case_validation.hpp"
+#include "paraload/input/validation.hpp"
 #include "paraload/io/deck/fortran_field.hpp"
 
 namespace paraload {
@@ -122,9 +122,9 @@ class DeckParser {
             read_common();
             read_runs();
         } catch (const Stop&) {
-            throw InputError(problems_);
+            throw InputError(problems_, dropped_);
         }
-        if (!problems_.empty()) throw InputError(problems_);
+        if (!problems_.empty()) throw InputError(problems_, dropped_);
         return build();
     }
 
@@ -139,6 +139,11 @@ class DeckParser {
     };
 
     void add(int card, std::string field, std::string message) {
+        // Problems are found in card order: past the ones reported, count only.
+        if (problems_.size() >= kMaxReportedProblems) {
+            ++dropped_;
+            return;
+        }
         problems_.push_back(InputProblem{file_, card > 0 ? "card " + std::to_string(card) : "",
                                          std::move(field), std::move(message)});
     }
@@ -207,7 +212,7 @@ class DeckParser {
         if (blank(rest)) return;
         add(card.number, {},
             "expected blank " + columns(used_fields * kFieldWidth + 1, kColumns) +
-                " (the card holds only " + holds + "), found \"" + trim_right(rest) + "\"");
+                " (the card holds only " + holds + "), found \"" + clip(trim_right(rest)) + "\"");
     }
 
     std::vector<double> numeric_card(const Card& card, const std::vector<std::string>& names,
@@ -320,7 +325,7 @@ class DeckParser {
             add(card.number, "X",
                 "expected the end card (1. in columns 1-2, the rest blank) or a run's X other "
                 "than 1, found X = 1 with \"" +
-                    trim_right(rest) +
+                    clip(trim_right(rest)) +
                     "\" after it (the 1973 program ends the deck at any card whose X is 1)");
         }
         if (run == 1) {
@@ -592,6 +597,7 @@ class DeckParser {
     std::vector<std::string_view> lines_;
     std::size_t next_ = 0;
     std::vector<InputProblem> problems_;
+    std::size_t dropped_ = 0;  // problems found past the kMaxReportedProblems kept
     CardMap common_cards_;
     std::string atmos_, timei_, areai_;
     std::map<std::string, std::vector<double>> arrays_;

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "paraload/case.hpp"
-#include "paraload/io/input_error.hpp"
+#include "paraload/input/input_error.hpp"
 
 namespace paraload {
 

@@ -1,8 +1,10 @@
-#include "paraload/io/units.hpp"
+#include "paraload/input/units.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <numbers>
+
+#include "paraload/input/input_error.hpp"
 
 namespace paraload {
 
@@ -25,19 +27,20 @@ struct Spelling {
 
 const std::vector<Spelling>& spellings() {
     static const std::vector<Spelling> s = {
-        {"m", 0},         {"ft", 1},        {"in", 2},        {"s", 3},       {"m/s", 4},
-        {"ft/s", 5},      {"kt", 6},        {"kg", 7},        {"lbm", 8},     {"slug", 9},
-        {"N", 10},        {"lbf", 11},      {"N/m", 12},      {"lbf/ft", 13}, {"lbf/in", 14},
-        {"N*s/m", 15},    {"lbf*s/ft", 16}, {"rad", 17},      {"deg", 18},    {"rad/s", 19},
-        {"deg/s", 20},    {"kg*m2", 21},    {"slug*ft2", 22}, {"m2", 23},     {"ft2", 24},
-        {"N*m", 25},      {"lbf*ft", 26},   {"ft*lbf", 26},   {"m*N", 25},    {"s*N/m", 15},
-        {"s*lbf/ft", 16},
+        {"m", 0},         {"ft", 1},        {"in", 2},          {"s", 3},       {"m/s", 4},
+        {"ft/s", 5},      {"kt", 6},        {"kg", 7},          {"lbm", 8},     {"slug", 9},
+        {"N", 10},        {"lbf", 11},      {"N/m", 12},        {"lbf/ft", 13}, {"lbf/in", 14},
+        {"N*s/m", 15},    {"lbf*s/ft", 16}, {"rad", 17},        {"deg", 18},    {"rad/s", 19},
+        {"deg/s", 20},    {"kg*m2", 21},    {"slug*ft2", 22},   {"m2", 23},     {"ft2", 24},
+        {"N*m", 25},      {"lbf*ft", 26},   {"ft*lbf", 26},     {"m*N", 25},    {"s*N/m", 15},
+        {"s*lbf/ft", 16}, {"km", 27},       {"mm", 28},         {"min", 29},    {"ms", 30},
+        {"km/h", 31},     {"\xC2\xB0", 18}, {"\xC2\xB0/s", 20},
     };
     return s;
 }
 
 std::string quoted(std::string_view s) {
-    return "\"" + std::string(s) + "\"";
+    return "\"" + clip(s) + "\"";
 }
 
 std::string_view trim(std::string_view s) {
@@ -155,6 +158,11 @@ const std::vector<Unit>& units() {
         {"ft²", Dimension::area, kFoot * kFoot},
         {"N·m", Dimension::torque, 1.0},
         {"lbf·ft", Dimension::torque, kPoundForce * kFoot},
+        {"km", Dimension::length, 1000.0},
+        {"mm", Dimension::length, 0.001},
+        {"min", Dimension::time, 60.0},
+        {"ms", Dimension::time, 0.001},
+        {"km/h", Dimension::speed, 1000.0 / 3600.0},
     };
     return u;
 }

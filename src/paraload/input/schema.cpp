@@ -1,0 +1,632 @@
+#include "paraload/input/schema.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+
+namespace paraload {
+
+namespace {
+
+constexpr double kTurn = 2 * std::numbers::pi;  // [rad]
+constexpr double kHalfTurn = std::numbers::pi;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// Limits that only require a finite value (an end condition that never
+// acts, a switch after the end).
+constexpr double kLowest = -std::numeric_limits<double>::max();
+constexpr double kLatest = std::numeric_limits<double>::max();
+constexpr double kMaxSteps = std::numeric_limits<int>::max();
+
+// obj.*First.*Rest...: the member a row's access reaches.
+template <auto First, auto... Rest, typename T>
+auto& member(T& obj) {
+    if constexpr (sizeof...(Rest) == 0) {
+        return obj.*First;
+    } else {
+        return member<Rest...>(obj.*First);
+    }
+}
+
+template <auto... M>
+InputAccess real_at() {
+    InputAccess a;
+    a.real = [](Case& c) -> double& { return member<M...>(c); };
+    return a;
+}
+template <auto... M>
+InputAccess integer_at() {
+    InputAccess a;
+    a.integer = [](Case& c) -> int& { return member<M...>(c); };
+    return a;
+}
+template <auto... M>
+InputAccess text_at() {
+    InputAccess a;
+    a.text = [](Case& c) -> std::string& { return member<M...>(c); };
+    return a;
+}
+template <auto... M>
+InputAccess column_at() {
+    InputAccess a;
+    a.column = [](Case& c) -> std::vector<double>& { return member<M...>(c); };
+    return a;
+}
+template <auto... M>
+InputAccess grid_at() {
+    InputAccess a;
+    a.grid = [](Case& c) -> Table2D& { return member<M...>(c); };
+    return a;
+}
+
+InputAccess with_after(InputAccess a, void (*after)(Case&)) {
+    a.after_set = after;
+    return a;
+}
+
+// The four tables of a body share the Mach and angle axes of the first.
+void sync_axes(AeroTables& a) {
+    for (Table2D* t : {&a.normal, &a.moment, &a.damping_moment}) {
+        t->mach = a.axial.mach;
+        t->alpha = a.axial.alpha;
+    }
+}
+void sync_forebody_axes(Case& c) {
+    sync_axes(c.forebody.aero);
+}
+void sync_decelerator_axes(Case& c) {
+    sync_axes(c.decelerator.aero);
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+}  // namespace
+
+const std::vector<InputRow>& input_schema() {
+    using K = InputKind;
+    using D = Dimension;
+    using S = Sign;
+    // clang-format off
+    static const std::vector<InputRow> rows = {
+        {"titles.atmosphere", K::text, D::dimensionless, "ATMOS", {0, 0, 0, 1}, "\"\"", S::any, 0, 0,
+         "",
+         "description of the atmosphere",
+         "description of the atmosphere (echoed in the listing)",
+         "", text_at<&Case::titles, &Titles::atmosphere>()},
+        {"titles.time_title", K::text, D::dimensionless, "TIMEI", {0, 0, 0, 2}, "\"\"", S::any, 0, 0,
+         "",
+         "title of the inflation-time table",
+         "title of the inflation-time table",
+         "", text_at<&Case::titles, &Titles::time_title>()},
+        {"titles.area_title", K::text, D::dimensionless, "AREAI", {0, 0, 0, 3}, "\"\"", S::any, 0, 0,
+         "",
+         "title of the area table",
+         "title of the area table",
+         "", text_at<&Case::titles, &Titles::area_title>()},
+        {"titles.header", K::text, D::dimensionless, "HEADER", {10, 1, 0, 0}, "\"\"", S::any, 0, 0,
+         "",
+         "plot title of the run",
+         "the run's plot title",
+         "", text_at<&Case::titles, &Titles::header>()},
+        {"titles.condition", K::text, D::dimensionless, "CONT", {11, 1, 0, 0}, "\"\"", S::any, 0, 0,
+         "",
+         "condition title of the run",
+         "the run's condition title (title of the initial-geometry page)",
+         "", text_at<&Case::titles, &Titles::condition>()},
+        {"forebody.mass", K::real, D::mass, "M", {5, 3, 0, 0}, "required", S::positive, 0.001, 1e+07,
+         "from a gram to 10 000 t (a Saturn V is 2900 t)",
+         "mass",
+         "mass",
+         "", real_at<&Case::forebody, &Forebody::mass>()},
+        {"forebody.pitch_inertia", K::real, D::inertia, "IY", {5, 4, 0, 0}, "required", S::positive, 0, 1e+12,
+         "beyond a launch vehicle (1e12 kg·m²)",
+         "pitch inertia about the body-axes origin",
+         "pitch inertia about the intersection of the body axes (not the c.g.)",
+         "", real_at<&Case::forebody, &Forebody::pitch_inertia>()},
+        {"forebody.reference_area", K::real, D::area, "S", {5, 1, 0, 0}, "required", S::positive, 0, 100000,
+         "at most 1e5 m² (a canopy 350 m across)",
+         "reference area",
+         "aerodynamic reference area",
+         "", real_at<&Case::forebody, &Forebody::reference_area>()},
+        {"forebody.reference_length", K::real, D::length, "D", {5, 2, 0, 0}, "required", S::positive, 0.001, 1000.0,
+         "from a millimetre to a kilometre",
+         "reference length",
+         "aerodynamic reference length",
+         "", real_at<&Case::forebody, &Forebody::reference_length>()},
+        {"forebody.cg_offset.axial", K::real, D::length, "XBAR", {4, 2, 0, 0}, "0", S::any, -10000, 10000,
+         "within 10 km of the body-axes origin",
+         "c.g. offset along the axis, + toward the nose",
+         "c.g. offset along the body axis, positive toward the nose",
+         "", real_at<&Case::forebody, &Forebody::cg_axial>()},
+        {"forebody.cg_offset.lateral", K::real, D::length, "ZBAR", {4, 3, 0, 0}, "0", S::any, -10000, 10000,
+         "within 10 km of the body-axes origin",
+         "c.g. offset, lateral, + up",
+         "c.g. offset, lateral, positive up",
+         "", real_at<&Case::forebody, &Forebody::cg_lateral>()},
+        {"forebody.aero.mach", K::column, D::dimensionless, "AAM", {0, 0, 8, 10}, "required", S::non_negative, 0, 50.0,
+         "Mach 0 to 50, beyond any re-entry",
+         "Mach numbers of the forebody's tables",
+         "Mach numbers (increasing)",
+         "", with_after(column_at<&Case::forebody, &Forebody::aero, &AeroTables::axial, &Table2D::mach>(), sync_forebody_axes)},
+        {"forebody.aero.alpha", K::column, D::angle, "AALPE", {0, 0, 16, 12}, "required", S::any, 0, kHalfTurn,
+         "0 to 180 degrees: the tables use |angle of attack|",
+         "angles of attack of the forebody's tables",
+         "angles of attack (increasing)",
+         "", with_after(column_at<&Case::forebody, &Forebody::aero, &AeroTables::axial, &Table2D::alpha>(), sync_forebody_axes)},
+        {"forebody.aero.axial", K::grid, D::dimensionless, "CCA", {0, 0, 128, 14}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "axial-force coefficient, one row per Mach number",
+         "axial-force coefficient grid",
+         "", grid_at<&Case::forebody, &Forebody::aero, &AeroTables::axial>()},
+        {"forebody.aero.normal", K::grid, D::dimensionless, "CCN", {0, 0, 128, 15}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "normal-force coefficient",
+         "normal-force coefficient grid",
+         "", grid_at<&Case::forebody, &Forebody::aero, &AeroTables::normal>()},
+        {"forebody.aero.moment", K::grid, D::dimensionless, "CCM", {0, 0, 128, 16}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "pitch-moment coefficient",
+         "pitch-moment coefficient grid",
+         "", grid_at<&Case::forebody, &Forebody::aero, &AeroTables::moment>()},
+        {"forebody.aero.damping_moment", K::grid, D::dimensionless, "CCMQ", {0, 0, 128, 17}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "pitch-damping coefficient [1/rad]",
+         "pitch-damping coefficient grid (per radian)",
+         "", grid_at<&Case::forebody, &Forebody::aero, &AeroTables::damping_moment>()},
+        {"decelerator.mass", K::real, D::mass, "MP", {6, 2, 0, 0}, "required", S::positive, 0.001, 1e+07,
+         "from a gram to 10 000 t (a Saturn V is 2900 t)",
+         "mass without added mass",
+         "mass without added mass",
+         "", real_at<&Case::decelerator, &Decelerator::mass>()},
+        {"decelerator.reference_length", K::real, D::length, "DP", {6, 1, 0, 0}, "required", S::positive, 0.001, 1000.0,
+         "from a millimetre to a kilometre",
+         "reference length",
+         "aerodynamic reference length D₀",
+         "", real_at<&Case::decelerator, &Decelerator::reference_length>()},
+        {"decelerator.deck_only.pitch_inertia", K::real, D::inertia, "IYP", {6, 3, 0, 0}, "0", S::any, -1e+12, 1e+12,
+         "beyond a launch vehicle (1e12 kg·m²)",
+         "replaced by inflation.pitch_inertia",
+         "read by the deck, replaced by `inflation.pitch_inertia`",
+         "", real_at<&Case::decelerator, &Decelerator::pitch_inertia_input>()},
+        {"decelerator.deck_only.confluence_offset", K::real, D::length, "APBAR", {4, 1, 0, 0}, "0", S::any, -10000, 10000,
+         "within 10 km of the body-axes origin",
+         "c.g. to confluence; recomputed (SUSPEN)",
+         "read by the deck, replaced by the value SUSPEN computes",
+         "", real_at<&Case::decelerator, &Decelerator::confluence_offset_input>()},
+        {"decelerator.deck_only.inflation_duration", K::real, D::time, "DTI", {6, 4, 0, 0}, "0", S::any, -100000, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "inflation time; printed only",
+         "printed in the initial-geometry block only",
+         "", real_at<&Case::decelerator, &Decelerator::inflation_duration>()},
+        {"decelerator.deck_only.inflation_start", K::real, D::time, "TI", {6, 5, 0, 0}, "0", S::any, -100000, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "time inflation begins; printed only",
+         "printed in the initial-geometry block only",
+         "", real_at<&Case::decelerator, &Decelerator::inflation_start>()},
+        {"decelerator.inflation.time", K::column, D::time, "TTI", {0, 0, 16, 4}, "required", S::any, -100000, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "times of the inflation schedule",
+         "times of the inflation schedule (increasing; the first at or before `run.start_time`)",
+         "", column_at<&Case::decelerator, &Decelerator::inflation, &InflationSchedule::time>()},
+        {"decelerator.inflation.area", K::column, D::area, "SSPI", {0, 0, 16, 5}, "required", S::non_negative, 0, 100000,
+         "at most 1e5 m² (a canopy 350 m across)",
+         "reference area of the decelerator at each time",
+         "reference area at each time (reefing stages are flat stretches)",
+         "decelerator.inflation.time", column_at<&Case::decelerator, &Decelerator::inflation, &InflationSchedule::area>()},
+        {"decelerator.inflation.added_mass", K::column, D::mass, "MMA", {0, 0, 16, 6}, "required", S::non_negative, 0, 1e+07,
+         "at most 10 000 t",
+         "added mass at each time",
+         "added mass at each time",
+         "decelerator.inflation.time", column_at<&Case::decelerator, &Decelerator::inflation, &InflationSchedule::added_mass>()},
+        {"decelerator.inflation.pitch_inertia", K::column, D::inertia, "IIYP", {0, 0, 16, 7}, "required", S::positive, 0, 1e+12,
+         "beyond a launch vehicle (1e12 kg·m²)",
+         "pitch inertia of the decelerator at each time",
+         "pitch inertia at each time",
+         "decelerator.inflation.time", column_at<&Case::decelerator, &Decelerator::inflation, &InflationSchedule::pitch_inertia>()},
+        {"decelerator.aero.mach", K::column, D::dimensionless, "AAMP", {0, 0, 8, 11}, "required", S::non_negative, 0, 50.0,
+         "Mach 0 to 50, beyond any re-entry",
+         "Mach numbers of the decelerator's tables",
+         "Mach numbers (increasing)",
+         "", with_after(column_at<&Case::decelerator, &Decelerator::aero, &AeroTables::axial, &Table2D::mach>(), sync_decelerator_axes)},
+        {"decelerator.aero.alpha", K::column, D::angle, "AALPPE", {0, 0, 16, 13}, "required", S::any, 0, kHalfTurn,
+         "0 to 180 degrees: the tables use |angle of attack|",
+         "angles of attack of the decelerator's tables",
+         "angles of attack (increasing)",
+         "", with_after(column_at<&Case::decelerator, &Decelerator::aero, &AeroTables::axial, &Table2D::alpha>(), sync_decelerator_axes)},
+        {"decelerator.aero.axial", K::grid, D::dimensionless, "CCAP", {0, 0, 128, 18}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "axial-force coefficient, one row per Mach number",
+         "axial-force coefficient grid",
+         "", grid_at<&Case::decelerator, &Decelerator::aero, &AeroTables::axial>()},
+        {"decelerator.aero.normal", K::grid, D::dimensionless, "CCNP", {0, 0, 128, 19}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "normal-force coefficient",
+         "normal-force coefficient grid",
+         "", grid_at<&Case::decelerator, &Decelerator::aero, &AeroTables::normal>()},
+        {"decelerator.aero.moment", K::grid, D::dimensionless, "CCMP", {0, 0, 128, 20}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "pitch-moment coefficient",
+         "pitch-moment coefficient grid",
+         "", grid_at<&Case::decelerator, &Decelerator::aero, &AeroTables::moment>()},
+        {"decelerator.aero.damping_moment", K::grid, D::dimensionless, "CCMQP", {0, 0, 128, 21}, "required", S::any, -10000, 10000,
+         "within 1e4: beyond any measured coefficient",
+         "pitch-damping coefficient [1/rad]",
+         "pitch-damping coefficient grid (per radian)",
+         "", grid_at<&Case::decelerator, &Decelerator::aero, &AeroTables::damping_moment>()},
+        {"riser.length", K::real, D::length, "LTR", {5, 5, 0, 0}, "required", S::positive, 0.001, 10000,
+         "within 10 km: no riser, line or body is longer",
+         "unstretched riser length",
+         "unstretched riser length, both bridle legs taut",
+         "", real_at<&Case::riser, &Riser::length>()},
+        {"riser.damping", K::real, D::damping, "C", {5, 6, 0, 0}, "0", S::non_negative, 0, 1e+09,
+         "at most 1e9 N·s/m",
+         "damping coefficient of the elastic system",
+         "damping coefficient of the elastic system",
+         "", real_at<&Case::riser, &Riser::damping>()},
+        {"riser.spring_constant.tension", K::column, D::force, "TTENS", {0, 0, 8, 22}, "required", S::any, -1e+09, 1e+09,
+         "within 1e9 N (100 000 t-force): beyond any riser",
+         "tensions at which the spring constant is given",
+         "tensions at which the spring constant is given (increasing)",
+         "", column_at<&Case::riser, &Riser::spring_constant, &Table1D::x>()},
+        {"riser.spring_constant.stiffness", K::column, D::stiffness, "KKS", {0, 0, 8, 23}, "required", S::positive, 0, 1e+12,
+         "at most 1e12 N/m (a steel bar 1 m² in section and 20 cm long)",
+         "spring constant of the suspension lines at each tension",
+         "spring constant KS of the suspension lines at each tension",
+         "riser.spring_constant.tension", column_at<&Case::riser, &Riser::spring_constant, &Table1D::y>()},
+        {"bridle.leg1_length", K::real, D::length, "LH1", {8, 1, 0, 0}, "required", S::positive, 0.001, 10000,
+         "within 10 km: no riser, line or body is longer",
+         "length of bridle leg 1",
+         "length of leg 1",
+         "", real_at<&Case::bridle, &Bridle::leg1_length>()},
+        {"bridle.leg2_length", K::real, D::length, "LH2", {8, 2, 0, 0}, "required", S::positive, 0.001, 10000,
+         "within 10 km: no riser, line or body is longer",
+         "length of bridle leg 2",
+         "length of leg 2",
+         "", real_at<&Case::bridle, &Bridle::leg2_length>()},
+        {"bridle.attach1.axial", K::real, D::length, "A1BAR", {8, 3, 0, 0}, "required", S::any, -10000, 10000,
+         "within 10 km of the body-axes origin",
+         "attach point 1 along the axis",
+         "attach point 1 (the \"negative\" one) along the forebody axis, positive toward the nose",
+         "", real_at<&Case::bridle, &Bridle::attach1_axial>()},
+        {"bridle.attach1.lateral", K::real, D::length, "B1BAR", {8, 5, 0, 0}, "required", S::any, -10000, 10000,
+         "within 10 km of the body-axes origin",
+         "attach point 1, lateral",
+         "attach point 1, lateral, positive up",
+         "", real_at<&Case::bridle, &Bridle::attach1_lateral>()},
+        {"bridle.attach2.axial", K::real, D::length, "A2BAR", {8, 4, 0, 0}, "required", S::any, -10000, 10000,
+         "within 10 km of the body-axes origin",
+         "attach point 2 along the axis",
+         "attach point 2 along the axis",
+         "", real_at<&Case::bridle, &Bridle::attach2_axial>()},
+        {"bridle.attach2.lateral", K::real, D::length, "B2BAR", {8, 6, 0, 0}, "required", S::any, -10000, 10000,
+         "within 10 km of the body-axes origin",
+         "attach point 2, lateral",
+         "attach point 2, lateral",
+         "", real_at<&Case::bridle, &Bridle::attach2_lateral>()},
+        {"bridle.leg1_stiffness", K::real, D::stiffness, "KH1", {9, 4, 0, 0}, "required", S::positive, 0, 1e+12,
+         "at most 1e12 N/m (a steel bar 1 m² in section and 20 cm long)",
+         "spring constant of leg 1",
+         "spring constant of leg 1",
+         "", real_at<&Case::bridle, &Bridle::leg1_stiffness>()},
+        {"bridle.leg2_stiffness", K::real, D::stiffness, "KH2", {9, 5, 0, 0}, "required", S::positive, 0, 1e+12,
+         "at most 1e12 N/m (a steel bar 1 m² in section and 20 cm long)",
+         "spring constant of leg 2",
+         "spring constant of leg 2",
+         "", real_at<&Case::bridle, &Bridle::leg2_stiffness>()},
+        {"suspension_lines.line1_length", K::real, D::length, "LS1", {9, 1, 0, 0}, "required", S::positive, 0.001, 10000,
+         "within 10 km: no riser, line or body is longer",
+         "length of suspension line 1",
+         "length of suspension line 1",
+         "", real_at<&Case::suspension, &SuspensionLines::line1_length>()},
+        {"suspension_lines.line2_length", K::real, D::length, "LS2", {9, 2, 0, 0}, "required", S::positive, 0.001, 10000,
+         "within 10 km: no riser, line or body is longer",
+         "length of suspension line 2",
+         "length of suspension line 2",
+         "", real_at<&Case::suspension, &SuspensionLines::line2_length>()},
+        {"suspension_lines.skirt_span", K::real, D::length, "DLP", {9, 3, 0, 0}, "required", S::positive, 0.001, 10000,
+         "within 10 km: no riser, line or body is longer",
+         "distance between the line attach points",
+         "distance between the two lines' attach points on the decelerator",
+         "", real_at<&Case::suspension, &SuspensionLines::skirt_span>()},
+        {"gust.time", K::column, D::time, "TTG", {0, 0, 8, 8}, "still air", S::any, -100000, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "times of the gust table",
+         "times of the gust table (increasing)",
+         "", column_at<&Case::gust, &Table1D::x>()},
+        {"gust.velocity", K::column, D::speed, "VVG", {0, 0, 8, 9}, "still air", S::any, -200.0, 200.0,
+         "within 200 m/s: above any wind measured (113 m/s)",
+         "horizontal gust velocity at each time",
+         "horizontal gust velocity at each time",
+         "gust.time", column_at<&Case::gust, &Table1D::y>()},
+        {"reaction_control.max_torque", K::real, D::torque, "TOR", {3, 1, 0, 0}, "0", S::non_negative, 0, 1e+09,
+         "at most 1e9 N·m",
+         "reaction-control torque",
+         "torque of the thruster (0: no torque)",
+         "", real_at<&Case::reaction_control, &ReactionControl::max_torque>()},
+        {"reaction_control.rate_on", K::real, D::angular_rate, "THEDU", {3, 2, 0, 0}, "0", S::non_negative, 0, 10 * kTurn,
+         "ten turns a second either way",
+         "thruster on above this pitch rate",
+         "pitch rate above which the thruster turns on",
+         "", real_at<&Case::reaction_control, &ReactionControl::rate_on>()},
+        {"reaction_control.rate_off", K::real, D::angular_rate, "THEDL", {3, 3, 0, 0}, "0", S::non_negative, 0, 10 * kTurn,
+         "ten turns a second either way",
+         "thruster off below this pitch rate",
+         "pitch rate below which it begins to turn off (≤ `rate_on`)",
+         "", real_at<&Case::reaction_control, &ReactionControl::rate_off>()},
+        {"reaction_control.valve_close_time", K::real, D::time, "DTVC", {3, 4, 0, 0}, "0", S::non_negative, 0, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "valve closing time",
+         "time for the valve to close (torque ramp to zero)",
+         "", real_at<&Case::reaction_control, &ReactionControl::valve_close_time>()},
+        {"initial.range", K::real, D::length, "X", {1, 1, 0, 0}, "0", S::any, -1e+08, 1e+08,
+         "within 1e8 m (twice around the Earth)",
+         "range of the forebody",
+         "range of the forebody",
+         "", real_at<&Case::initial, &InitialConditions::range>()},
+        {"initial.altitude", K::real, D::length, "Z", {1, 2, 0, 0}, "required", S::any, -5000.0, 700000,
+         "the 1962 U.S. Standard Atmosphere, from 5 km below sea level to 700 km",
+         "altitude of the forebody",
+         "altitude of the forebody",
+         "", real_at<&Case::initial, &InitialConditions::altitude>()},
+        {"initial.pitch", K::real, D::angle, "THE", {1, 3, 0, 0}, "required", S::any, -kTurn, kTurn,
+         "one turn either way",
+         "pitch angle of the forebody",
+         "pitch angle θ of the forebody",
+         "", real_at<&Case::initial, &InitialConditions::pitch>()},
+        {"initial.pitch_rate", K::real, D::angular_rate, "THED", {1, 4, 0, 0}, "0", S::any, -10 * kTurn, 10 * kTurn,
+         "ten turns a second either way",
+         "pitch rate of the forebody",
+         "pitch rate of the forebody",
+         "", real_at<&Case::initial, &InitialConditions::pitch_rate>()},
+        {"initial.speed", K::real, D::speed, "V", {1, 5, 0, 0}, "required", S::non_negative, 0, 12000,
+         "at most 12 km/s, above the Earth's escape speed",
+         "inertial speed of the forebody",
+         "inertial speed of the forebody",
+         "", real_at<&Case::initial, &InitialConditions::speed>()},
+        {"initial.flight_path", K::real, D::angle, "GAM", {1, 6, 0, 0}, "required", S::any, -kTurn, kTurn,
+         "one turn either way",
+         "flight-path angle of the forebody",
+         "flight-path angle of the forebody",
+         "", real_at<&Case::initial, &InitialConditions::flight_path>()},
+        {"initial.decelerator.pitch", K::real, D::angle, "THEP", {2, 1, 0, 0}, "required", S::any, -kTurn, kTurn,
+         "one turn either way",
+         "pitch angle of the decelerator",
+         "pitch angle θ_p of the decelerator",
+         "", real_at<&Case::initial, &InitialConditions::decel_pitch>()},
+        {"initial.decelerator.flight_path", K::real, D::angle, "GAMP", {2, 2, 0, 0}, "required", S::any, -kTurn, kTurn,
+         "one turn either way",
+         "flight-path angle of the decelerator",
+         "flight-path angle of the decelerator",
+         "", real_at<&Case::initial, &InitialConditions::decel_flight_path>()},
+        {"initial.decelerator.speed", K::real, D::speed, "VP", {2, 3, 0, 0}, "required", S::non_negative, 0, 12000,
+         "at most 12 km/s, above the Earth's escape speed",
+         "inertial speed of the decelerator",
+         "inertial speed of the decelerator",
+         "", real_at<&Case::initial, &InitialConditions::decel_speed>()},
+        {"initial.decelerator.pitch_rate", K::real, D::angular_rate, "THEPD", {2, 4, 0, 0}, "0", S::any, -10 * kTurn, 10 * kTurn,
+         "ten turns a second either way",
+         "pitch rate of the decelerator",
+         "pitch rate of the decelerator",
+         "", real_at<&Case::initial, &InitialConditions::decel_pitch_rate>()},
+        {"run.start_time", K::real, D::time, "T", {7, 1, 0, 0}, "0", S::any, -100000, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "initial time",
+         "initial time",
+         "", real_at<&Case::run, &RunControl::start_time>()},
+        {"run.step", K::real, D::time, "DT1", {7, 2, 0, 0}, "required", S::positive, 0, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "integration step",
+         "rk4: the integration step; dopri5, ros34pw2: the print spacing (times of the printed blocks are multiples of `step` × `print_every`); at most `end_time` − `start_time`",
+         "", real_at<&Case::run, &RunControl::step1>()},
+        {"run.step_after_switch", K::real, D::time, "DT2", {7, 3, 0, 0}, "run.step", S::positive, 0, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "integration step after TDTC",
+         "as `run.step`, after `step_switch_time`",
+         "", real_at<&Case::run, &RunControl::step2>()},
+        {"run.print_every", K::integer, D::dimensionless, "DTP1", {7, 4, 0, 0}, "1", S::positive, 1.0, kMaxSteps,
+         "any whole number of steps from 1 (a large one: no printed block after the first)",
+         "steps between printed blocks",
+         "steps between printed blocks",
+         "", integer_at<&Case::run, &RunControl::print_every1>()},
+        {"run.print_every_after_switch", K::integer, D::dimensionless, "DTP2", {7, 5, 0, 0}, "run.print_every", S::positive, 1.0, kMaxSteps,
+         "any whole number of steps from 1 (a large one: no printed block after the first)",
+         "steps between printed blocks after TDTC",
+         "steps between printed blocks after the switch",
+         "", integer_at<&Case::run, &RunControl::print_every2>()},
+        {"run.step_switch_time", K::real, D::time, "TDTC", {7, 6, 0, 0}, "run.end_time", S::non_negative, 0, kLatest,
+         "any time from 0 (at or after end_time: no switch)",
+         "time of the step switch",
+         "time at which DT1 → DT2 and DTP1 → DTP2 (≥ 0)",
+         "", real_at<&Case::run, &RunControl::step_switch_time>()},
+        {"run.end_time", K::real, D::time, "TTT", {7, 7, 0, 0}, "required", S::any, -100000, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "the run ends after",
+         "the run ends when T > TTT (after `start_time`)",
+         "", real_at<&Case::run, &RunControl::end_time>()},
+        {"run.end_altitude", K::real, D::length, "HHH", {1, 7, 0, 0}, "0", S::any, kLowest, 700000,
+         "up to the top of the 1962 U.S. Standard Atmosphere (700 km); any altitude below (a very low one: no end by altitude)",
+         "the run ends when the altitude is below",
+         "the run ends when Z < HHH (below `initial.altitude`)",
+         "", real_at<&Case::run, &RunControl::end_altitude>()},
+    };
+    // clang-format on
+    return rows;
+}
+
+const std::vector<const InputRow*>& deck_order() {
+    static const std::vector<const InputRow*> order = [] {
+        std::vector<const InputRow*> v;
+        for (const auto& r : input_schema()) v.push_back(&r);
+        const auto key = [](const InputRow* r) {
+            return r->deck.run_card == 0 ? std::pair{0, r->deck.order}
+                                         : std::pair{r->deck.run_card, r->deck.field};
+        };
+        std::stable_sort(v.begin(), v.end(),
+                         [&](const InputRow* a, const InputRow* b) { return key(a) < key(b); });
+        return v;
+    }();
+    return order;
+}
+
+const InputRow* find_input(std::string_view path) {
+    for (const auto& r : input_schema())
+        if (r.path == path) return &r;
+    return nullptr;
+}
+
+const InputRow* find_input_by_fortran(std::string_view name) {
+    for (const auto& r : input_schema())
+        if (r.fortran == name) return &r;
+    return nullptr;
+}
+
+const std::vector<std::string_view>& input_sections() {
+    static const std::vector<std::string_view> s = {
+        "titles",
+        "forebody",
+        "forebody.aero",
+        "decelerator",
+        "decelerator.inflation",
+        "decelerator.aero",
+        "riser",
+        "riser.spring_constant",
+        "bridle",
+        "suspension_lines",
+        "gust",
+        "reaction_control",
+        "initial",
+        "initial.decelerator",
+        "run",
+    };
+    return s;
+}
+
+std::string_view section_of(const InputRow& row) {
+    std::string_view best;
+    for (const auto s : input_sections()) {
+        if (row.path.size() > s.size() && row.path.starts_with(s) && row.path[s.size()] == '.' &&
+            s.size() > best.size())
+            best = s;
+    }
+    return best;
+}
+
+std::string_view kind_name(InputKind k) {
+    switch (k) {
+        case InputKind::text:
+            return "text";
+        case InputKind::real:
+            return "real";
+        case InputKind::integer:
+            return "integer";
+        case InputKind::column:
+            return "column";
+        case InputKind::grid:
+            return "table";
+    }
+    return {};
+}
+
+namespace {
+
+// The unit a message gives values of `row` in: degrees for angles, SI else.
+std::string_view message_unit(const InputRow& row) {
+    if (row.dimension == Dimension::angle) return "deg";
+    if (row.dimension == Dimension::angular_rate) return "deg/s";
+    if (row.kind == InputKind::integer) return "steps";
+    return si_unit(row.dimension);
+}
+
+double message_scale(const InputRow& row) {
+    return row.angular() ? kDegPerRad : 1.0;
+}
+
+std::string with_unit(std::string text, std::string_view unit) {
+    return unit.empty() ? text : text + " " + std::string(unit);
+}
+
+}  // namespace
+
+std::string range_text(const InputRow& row) {
+    if (row.kind == InputKind::text) return {};
+    const double f = message_scale(row);
+    const auto unit = message_unit(row);
+    if (row.high == kLatest) return with_unit("≥ " + number(row.low * f), unit);
+    if (row.low == kLowest) return with_unit("≤ " + number(row.high * f), unit);
+    if (row.sign == Sign::positive && row.low == 0)
+        return with_unit("> 0, ≤ " + number(row.high * f), unit);
+    return with_unit("[" + number(row.low * f) + ", " + number(row.high * f) + "]", unit);
+}
+
+std::string value_text(const InputRow& row, double si) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.12g", si * message_scale(row));
+    return with_unit(buf, message_unit(row));
+}
+
+std::string schema_markdown() {
+    struct Group {
+        std::string_view title;
+        std::vector<std::string_view> sections;
+        std::string_view note;
+    };
+    static const std::vector<Group> groups = {
+        {"`titles` (text; all optional, default `\"\"`)", {"titles"}, ""},
+        {"`forebody`", {"forebody"}, ""},
+        {"`forebody.aero` and `decelerator.aero`: coefficient tables (all required)",
+         {"forebody.aero", "decelerator.aero"},
+         "The deck's angles are degrees; a converted file writes `alpha_unit = \"deg\"` and the "
+         "deck's numbers. The pitch-damping coefficients are per radian."},
+        {"`decelerator`",
+         {"decelerator", "decelerator.inflation"},
+         "`deck_only` holds what the 1973 program reads but does not use, so that a converted "
+         "deck carries every card; hand-written cases leave it out."},
+        {"`riser`", {"riser", "riser.spring_constant"}, ""},
+        {"`bridle` (all required)", {"bridle"}, ""},
+        {"`suspension_lines` (all required)", {"suspension_lines"}, ""},
+        {"`gust` (optional: still air)",
+         {"gust"},
+         "Without a `gust` group the air is still (one point, 0 m/s at t = 0). Given one key, the "
+         "other is required."},
+        {"`reaction_control` (all optional, default 0)",
+         {"reaction_control"},
+         "Whether reaction control acts at all is `model.rcs` (off under `\"1973\"`, as listed)."},
+        {"`initial`: initial conditions", {"initial", "initial.decelerator"}, ""},
+        {"`run`: run control",
+         {"run"},
+         "A default that names another key takes that key's value in the same run."},
+    };
+    std::string out;
+    for (const auto& g : groups) {
+        out += "### " + std::string(g.title) + "\n\n";
+        out += "| key | manual | kind | dimension | default | plausible range | meaning |\n";
+        out += "|---|---|---|---|---|---|---|\n";
+        for (const auto& r : input_schema()) {
+            if (std::find(g.sections.begin(), g.sections.end(), section_of(r)) == g.sections.end())
+                continue;
+            std::string dflt(r.default_value);
+            if (dflt != "required" && dflt != "still air" && !dflt.empty() &&
+                (dflt.front() < '0' || dflt.front() > '9') && dflt.front() != '"')
+                dflt = "`" + dflt + "`";
+            if (dflt == "\"\"") dflt = "`\"\"`";
+            std::string range = range_text(r);
+            if (!r.range_reason.empty()) range += " (" + std::string(r.range_reason) + ")";
+            out += "| `" + std::string(r.path) + "` | " + std::string(r.fortran) + " | " +
+                   std::string(kind_name(r.kind)) + " | " +
+                   (r.dimension == Dimension::dimensionless
+                        ? std::string("none")
+                        : std::string(dimension_name(r.dimension))
+                              .substr(dimension_name(r.dimension).find(' ') + 1)) +
+                   " | " + dflt + " | " + range + " | " + std::string(r.doc) + " |\n";
+        }
+        out += "\n";
+        if (!g.note.empty()) out += std::string(g.note) + "\n\n";
+    }
+    return out;
+}
+
+}  // namespace paraload
