@@ -21,9 +21,9 @@
 
 #include "paraload/io/case/toml_library.hpp"
 
+#include "paraload/input/schema.hpp"
 #include "paraload/input/units.hpp"
 #include "paraload/input/validation.hpp"
-#include "paraload/io/case/case_keys.hpp"
 
 namespace paraload {
 
@@ -183,18 +183,22 @@ class RunReader {
     CaseRun read() {
         CaseRun run;
         Case& c = run.input;
-        read_titles(c.titles);
+        read_titles(c);
         read_model(run);
         read_integration(run);
-        read_forebody(c.forebody);
-        read_decelerator(c.decelerator);
-        read_riser(c.riser);
-        read_bridle(c.bridle);
-        read_suspension(c.suspension);
+        read_scalars(c, "forebody.", "forebody.aero.");
+        read_aero(c.forebody.aero, "forebody");
+        read_scalars(c, "decelerator.", "decelerator.deck_only.");
+        read_decelerator_tables(c.decelerator);
+        read_scalars(c, "decelerator.deck_only.");
+        read_scalars(c, "riser.");
+        read_spring_constant(c.riser);
+        read_scalars(c, "bridle.");
+        read_scalars(c, "suspension_lines.");
         read_gust(c.gust);
-        read_reaction_control(c.reaction_control);
-        read_initial(c.initial);
-        read_run_control(c.run);
+        read_scalars(c, "reaction_control.");
+        read_scalars(c, "initial.");
+        read_scalars(c, "run.");
         c.origin = {file_, run_number_, layers_.front().line > 0 ? layers_.front().line : 1};
         validate(c);
         return run;
@@ -287,8 +291,8 @@ class RunReader {
     }
 
     static Dimension dimension(std::string_view path) {
-        const CaseKey* k = case_key_at(path);
-        return k ? k->dimension : Dimension::dimensionless;
+        const InputRow* r = find_input(path);
+        return r ? r->dimension : Dimension::dimensionless;
     }
 
     // --- Values ------------------------------------------------------------
@@ -513,12 +517,48 @@ class RunReader {
 
     // --- Groups ------------------------------------------------------------
 
-    void read_titles(Titles& t) {
-        t.atmosphere = text("titles.atmosphere");
-        t.time_title = text("titles.time_title");
-        t.area_title = text("titles.area_title");
-        t.header = text("titles.header");
-        t.condition = text("titles.condition");
+    void read_titles(Case& c) {
+        for (const InputRow& r : input_schema())
+            if (r.kind == InputKind::text) r.access.text(c) = text(r.path);
+    }
+
+    // The real and integer inputs whose paths start with `prefix` (and not
+    // with `except`), in the schema's order, each with its row's default; one
+    // whose default is another input's value is read after that input.
+    void read_scalars(Case& c, std::string_view prefix, std::string_view except = {}) {
+        std::vector<const InputRow*> later;
+        for (const InputRow& r : input_schema()) {
+            if (!r.path.starts_with(prefix) || (!except.empty() && r.path.starts_with(except)))
+                continue;
+            if (r.kind != InputKind::real && r.kind != InputKind::integer) continue;
+            if (find_input(r.default_value) && !read_.count(std::string(r.default_value))) {
+                later.push_back(&r);
+                continue;
+            }
+            read_scalar(c, r);
+        }
+        for (const InputRow* r : later) read_scalar(c, *r);
+    }
+
+    void read_scalar(Case& c, const InputRow& r) {
+        std::optional<double> fallback;
+        const InputRow* source = find_input(r.default_value);
+        if (source != nullptr) {
+            fallback = source->kind == InputKind::integer ? source->access.integer(c)
+                                                          : source->access.real(c);
+        } else if (!r.required()) {
+            double v = 0;
+            const auto d = r.default_value;
+            std::from_chars(d.data(), d.data() + d.size(), v);
+            fallback = v;
+        }
+        if (r.kind == InputKind::integer) {
+            r.access.integer(c) = count(r.path, fallback ? static_cast<int>(*fallback) : 1);
+        } else {
+            r.access.real(c) = quantity(r.path, fallback);
+        }
+        if (source != nullptr && is_bad(std::string(source->path))) bad(r.path);
+        read_.insert(std::string(r.path));
     }
 
     void read_model(CaseRun& run) {
@@ -631,19 +671,7 @@ class RunReader {
         a.damping_moment = table("damping_moment");
     }
 
-    void read_forebody(Forebody& f) {
-        f.mass = quantity("forebody.mass");
-        f.pitch_inertia = quantity("forebody.pitch_inertia");
-        f.reference_area = quantity("forebody.reference_area");
-        f.reference_length = quantity("forebody.reference_length");
-        f.cg_axial = quantity("forebody.cg_offset.axial", 0.0);
-        f.cg_lateral = quantity("forebody.cg_offset.lateral", 0.0);
-        read_aero(f.aero, "forebody");
-    }
-
-    void read_decelerator(Decelerator& d) {
-        d.mass = quantity("decelerator.mass");
-        d.reference_length = quantity("decelerator.reference_length");
+    void read_decelerator_tables(Decelerator& d) {
         auto& inf = d.inflation;
         inf.time = series("decelerator.inflation.time");
         inf.area = series("decelerator.inflation.area");
@@ -654,36 +682,13 @@ class RunReader {
                      {"added_mass", &inf.added_mass},
                      {"pitch_inertia", &inf.pitch_inertia}});
         read_aero(d.aero, "decelerator");
-        d.pitch_inertia_input = quantity("decelerator.deck_only.pitch_inertia", 0.0);
-        d.confluence_offset_input = quantity("decelerator.deck_only.confluence_offset", 0.0);
-        d.inflation_duration = quantity("decelerator.deck_only.inflation_duration", 0.0);
-        d.inflation_start = quantity("decelerator.deck_only.inflation_start", 0.0);
     }
 
-    void read_riser(Riser& r) {
-        r.length = quantity("riser.length");
-        r.damping = quantity("riser.damping", 0.0);
+    void read_spring_constant(Riser& r) {
         auto& k = r.spring_constant;
         k.x = series("riser.spring_constant.tension");
         k.y = series("riser.spring_constant.stiffness");
         same_length("riser.spring_constant", "tension", k.x.size(), {{"stiffness", &k.y}});
-    }
-
-    void read_bridle(Bridle& b) {
-        b.leg1_length = quantity("bridle.leg1_length");
-        b.leg2_length = quantity("bridle.leg2_length");
-        b.attach1_axial = quantity("bridle.attach1.axial");
-        b.attach1_lateral = quantity("bridle.attach1.lateral");
-        b.attach2_axial = quantity("bridle.attach2.axial");
-        b.attach2_lateral = quantity("bridle.attach2.lateral");
-        b.leg1_stiffness = quantity("bridle.leg1_stiffness");
-        b.leg2_stiffness = quantity("bridle.leg2_stiffness");
-    }
-
-    void read_suspension(SuspensionLines& s) {
-        s.line1_length = quantity("suspension_lines.line1_length");
-        s.line2_length = quantity("suspension_lines.line2_length");
-        s.skirt_span = quantity("suspension_lines.skirt_span");
     }
 
     void read_gust(Table1D& g) {
@@ -698,40 +703,6 @@ class RunReader {
             return;
         }
         same_length("gust", "time", g.x.size(), {{"velocity", &g.y}});
-    }
-
-    void read_reaction_control(ReactionControl& r) {
-        r.max_torque = quantity("reaction_control.max_torque", 0.0);
-        r.rate_on = quantity("reaction_control.rate_on", 0.0);
-        r.rate_off = quantity("reaction_control.rate_off", 0.0);
-        r.valve_close_time = quantity("reaction_control.valve_close_time", 0.0);
-    }
-
-    void read_initial(InitialConditions& in) {
-        in.range = quantity("initial.range", 0.0);
-        in.altitude = quantity("initial.altitude");
-        in.pitch = quantity("initial.pitch");
-        in.pitch_rate = quantity("initial.pitch_rate", 0.0);
-        in.speed = quantity("initial.speed");
-        in.flight_path = quantity("initial.flight_path");
-        in.decel_pitch = quantity("initial.decelerator.pitch");
-        in.decel_flight_path = quantity("initial.decelerator.flight_path");
-        in.decel_speed = quantity("initial.decelerator.speed");
-        in.decel_pitch_rate = quantity("initial.decelerator.pitch_rate", 0.0);
-    }
-
-    void read_run_control(RunControl& r) {
-        r.start_time = quantity("run.start_time", 0.0);
-        r.step1 = quantity("run.step");
-        r.step2 = quantity("run.step_after_switch", r.step1);
-        r.print_every1 = count("run.print_every", 1);
-        r.print_every2 = count("run.print_every_after_switch", r.print_every1);
-        r.end_time = quantity("run.end_time");
-        r.step_switch_time = quantity("run.step_switch_time", r.end_time);
-        r.end_altitude = quantity("run.end_altitude", 0.0);
-        if (is_bad("run.step")) bad("run.step_after_switch");
-        if (is_bad("run.print_every")) bad("run.print_every_after_switch");
-        if (is_bad("run.end_time")) bad("run.step_switch_time");
     }
 
     // --- validate_case(), in key paths --------------------------------------
@@ -759,7 +730,7 @@ class RunReader {
                 if (r.ec != std::errc()) break;
             }
         }
-        const CaseKey* key = case_key_of(base);
+        const InputRow* key = find_input_by_fortran(base);
         if (key == nullptr) return {std::string(name), std::string(name), 0, {}};
         const Lookup l = find(key->path);
         Reference ref{std::string(key->path), l.display, l.line < 0 ? 0 : l.line, {}};
@@ -815,6 +786,7 @@ class RunReader {
     const std::string& file_;
     int run_number_;
     std::set<std::string> bad_;
+    std::set<std::string> read_;  // the scalar inputs read so far
     std::set<std::string> reported_tables_;
 };
 

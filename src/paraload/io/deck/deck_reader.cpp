@@ -16,6 +16,7 @@
 #include <sstream>
 #include <utility>
 
+#include "paraload/input/schema.hpp"
 #include "paraload/input/validation.hpp"
 #include "paraload/io/deck/fortran_field.hpp"
 
@@ -276,18 +277,20 @@ class DeckParser {
         for (const char* name : {"TTENS", "KKS"}) arrays_[name] = array(name, 8);
     }
 
+    // The run's numeric cards 1-9, each its fields' FORTRAN names in
+    // order: from the input schema's deck fields.
     static const std::vector<std::vector<std::string>>& case_cards() {
-        static const std::vector<std::vector<std::string>> cards = {
-            {"X", "Z", "THE", "THED", "V", "GAM", "HHH"},
-            {"THEP", "GAMP", "VP", "THEPD"},
-            {"TOR", "THEDU", "THEDL", "DTVC"},
-            {"APBAR", "XBAR", "ZBAR"},
-            {"S", "D", "M", "IY", "LTR", "C"},
-            {"DP", "MP", "IYP", "DTI", "TI"},
-            {"T", "DT1", "DT2", "DTP1", "DTP2", "TDTC", "TTT"},
-            {"LH1", "LH2", "A1BAR", "A2BAR", "B1BAR", "B2BAR"},
-            {"LS1", "LS2", "DLP", "KH1", "KH2"},
-        };
+        static const std::vector<std::vector<std::string>> cards = [] {
+            std::vector<std::vector<std::string>> v;
+            for (const InputRow* r : deck_order()) {
+                if (r->deck.run_card == 0 || r->kind == InputKind::text) continue;
+                if (static_cast<int>(v.size()) < r->deck.run_card) v.resize(r->deck.run_card);
+                auto& card = v[r->deck.run_card - 1];
+                if (static_cast<int>(card.size()) < r->deck.field) card.resize(r->deck.field);
+                card[r->deck.field - 1] = std::string(r->fortran);
+            }
+            return v;
+        }();
         return cards;
     }
 
@@ -470,58 +473,19 @@ class DeckParser {
         c.titles.header = r.header;
         c.titles.condition = r.condition;
 
-        auto& in = c.initial;
-        in.range = v("X");
-        in.altitude = v("Z");
-        in.pitch = v("THE") * kRadPerDeg;
-        in.pitch_rate = v("THED") * kRadPerDeg;
-        in.speed = v("V");
-        in.flight_path = v("GAM") * kRadPerDeg;
-        c.run.end_altitude = v("HHH");
-        in.decel_pitch = v("THEP") * kRadPerDeg;
-        in.decel_flight_path = v("GAMP") * kRadPerDeg;
-        in.decel_speed = v("VP");
-        in.decel_pitch_rate = v("THEPD") * kRadPerDeg;
-
-        c.reaction_control = {v("TOR"), v("THEDU") * kRadPerDeg, v("THEDL") * kRadPerDeg,
-                              v("DTVC")};
-
-        c.decelerator.confluence_offset_input = v("APBAR");
-        c.forebody.cg_axial = v("XBAR");
-        c.forebody.cg_lateral = v("ZBAR");
-
-        c.forebody.reference_area = v("S");
-        c.forebody.reference_length = v("D");
-        c.forebody.mass = v("M");
-        c.forebody.pitch_inertia = v("IY");
-        c.riser.length = v("LTR");
-        c.riser.damping = v("C");
-
-        c.decelerator.reference_length = v("DP");
-        c.decelerator.mass = v("MP");
-        c.decelerator.pitch_inertia_input = v("IYP");
-        c.decelerator.inflation_duration = v("DTI");
-        c.decelerator.inflation_start = v("TI");
-
-        c.run.start_time = v("T");
-        c.run.step1 = v("DT1");
-        c.run.step2 = v("DT2");
-        c.run.print_every1 = steps(r, "DTP1", out);
-        c.run.print_every2 = steps(r, "DTP2", out);
-        c.run.step_switch_time = v("TDTC");
-        c.run.end_time = v("TTT");
-
-        auto& br = c.bridle;
-        br.leg1_length = v("LH1");
-        br.leg2_length = v("LH2");
-        br.attach1_axial = v("A1BAR");
-        br.attach2_axial = v("A2BAR");
-        br.attach1_lateral = v("B1BAR");
-        br.attach2_lateral = v("B2BAR");
-
-        c.suspension = {v("LS1"), v("LS2"), v("DLP")};
-        br.leg1_stiffness = v("KH1");
-        br.leg2_stiffness = v("KH2");
+        // Each field fills the member of its schema row; angles and rates
+        // are degrees on the cards.
+        for (const InputRow* row : deck_order()) {
+            if (row->deck.run_card == 0) continue;
+            const std::string name(row->fortran);
+            if (row->kind == InputKind::real) {
+                row->access.real(c) =
+                    row->angular() ? v(name.c_str()) * kRadPerDeg : v(name.c_str());
+            } else if (row->kind == InputKind::integer) {
+                // DTP1, DTP2 are read as reals and used as step counts.
+                row->access.integer(c) = steps(r, name, out);
+            }
+        }
 
         c.origin = {file_, run_number, r.first_card};
         return c;
