@@ -270,11 +270,13 @@ class DeckParser {
         atmos_ = text_card("ATMOS", "the atmosphere's name", common_cards_);
         timei_ = text_card("TIMEI", "title of the inflation-time table", common_cards_);
         areai_ = text_card("AREAI", "title of the drag-area table", common_cards_);
-        for (const char* name : {"TTI", "SSPI", "MMA", "IIYP"}) arrays_[name] = array(name, 16);
-        for (const char* name : {"TTG", "VVG", "AAM", "AAMP"}) arrays_[name] = array(name, 8);
-        for (const char* name : {"AALPE", "AALPPE"}) arrays_[name] = array(name, 16);
-        for (const auto& name : kTables) arrays_[name] = coefficient_table(name);
-        for (const char* name : {"TTENS", "KKS"}) arrays_[name] = array(name, 8);
+        // The arrays and tables, in the order and sizes of the schema's deck fields.
+        for (const InputRow* r : deck_order()) {
+            if (r->deck.run_card != 0) continue;
+            const std::string name(r->fortran);
+            if (r->kind == InputKind::column) arrays_[name] = array(name, r->deck.values);
+            if (r->kind == InputKind::grid) arrays_[name] = coefficient_table(name);
+        }
     }
 
     // The run's numeric cards 1-9, each its fields' FORTRAN names in
