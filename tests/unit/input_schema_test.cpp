@@ -253,10 +253,10 @@ TEST(InputRanges, AbsurdInputsAreRefusedWithTheLimitNamed) {
          "expected a number in [0, 12000] m/s (at most 12 km/s, above the Earth's escape speed), "
          "found 100000"},
         {"a 1e-6 kg canopy", [](Case& c) { c.decelerator.mass = 1e-6; }, "MP",
-         "expected a number in [0.001, 1e+07] kg (from a gram to 10 000 t (a Saturn V is 2900 "
+         "expected a number in [0.001, 1e7] kg (from a gram to 10 000 t (a Saturn V is 2900 "
          "t)), found 1e-06"},
         {"K = 1e13 N/m", [](Case& c) { c.bridle.leg1_stiffness = 1e13; }, "KH1",
-         "expected a number > 0, ≤ 1e+12 N/m (at most 1e12 N/m (a steel bar 1 m² in section and "
+         "expected a number > 0, ≤ 1e12 N/m (at most 1e12 N/m (a steel bar 1 m² in section and "
          "20 cm long)), found 1e+13"},
         {"pitch 1e10 deg", [](Case& c) { c.initial.pitch = 1e10 * kRad; }, "THE",
          "expected a number in [-360, 360] deg (one turn either way), found 10000000000"},

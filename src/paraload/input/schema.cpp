@@ -16,7 +16,6 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // acts, a switch after the end).
 constexpr double kLowest = -std::numeric_limits<double>::max();
 constexpr double kLatest = std::numeric_limits<double>::max();
-constexpr double kMaxSteps = std::numeric_limits<int>::max();
 
 // obj.*First.*Rest...: the member a row's access reaches.
 template <auto First, auto... Rest, typename T>
@@ -78,10 +77,17 @@ void sync_decelerator_axes(Case& c) {
     sync_axes(c.decelerator.aero);
 }
 
+// A limit as people write it: 0.001, 700000, 1e7, 1e12.
 std::string number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
+    std::string t = buf;
+    const auto e = t.find('e');
+    if (e == std::string::npos) return t;
+    std::string exponent = t.substr(e + 1);
+    const bool negative = exponent.front() == '-';
+    exponent.erase(0, exponent.find_first_not_of("+-0"));
+    return t.substr(0, e) + "e" + (negative ? "-" : "") + exponent;
 }
 
 }  // namespace
@@ -427,12 +433,12 @@ const std::vector<InputRow>& input_schema() {
          "integration step after TDTC",
          "as `run.step`, after `step_switch_time`",
          "", real_at<&Case::run, &RunControl::step2>()},
-        {"run.print_every", K::integer, D::dimensionless, "DTP1", {7, 4, 0, 0}, "1", S::positive, 1.0, kMaxSteps,
+        {"run.print_every", K::integer, D::dimensionless, "DTP1", {7, 4, 0, 0}, "1", S::positive, 1.0, kLatest,
          "any whole number of steps from 1 (a large one: no printed block after the first)",
          "steps between printed blocks",
          "steps between printed blocks",
          "", integer_at<&Case::run, &RunControl::print_every1>()},
-        {"run.print_every_after_switch", K::integer, D::dimensionless, "DTP2", {7, 5, 0, 0}, "run.print_every", S::positive, 1.0, kMaxSteps,
+        {"run.print_every_after_switch", K::integer, D::dimensionless, "DTP2", {7, 5, 0, 0}, "run.print_every", S::positive, 1.0, kLatest,
          "any whole number of steps from 1 (a large one: no printed block after the first)",
          "steps between printed blocks after TDTC",
          "steps between printed blocks after the switch",

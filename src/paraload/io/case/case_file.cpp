@@ -751,8 +751,8 @@ class RunReader {
             if (start != std::string::npos)
                 std::from_chars(text.data() + start, text.data() + text.size(), number);
             if (q.si && *q.si != number) {
-                ref.given =
-                    " (in " + std::string(si_unit(dim)) + "; the file gives \"" + text + "\")";
+                ref.given = " (in " + std::string(si_unit(dim)) + "; the file gives \"" +
+                            clip(text) + "\")";
             }
         }
         return ref;
