@@ -2,8 +2,10 @@
 // readers, the writer, validation, access by name and the documentation.
 #include "paraload/input/schema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -294,6 +296,55 @@ TEST(InputRanges, AbsurdInputsAreRefusedWithTheLimitNamed) {
         EXPECT_EQ(problems_of(c), std::string(a.field) + ": " + a.message + "\n");
         EXPECT_THROW(build_model(c, ModelOptions::manual()), InputError);
     }
+}
+
+// Every row's range is checked, by both names: a value past either limit of
+// any input is refused naming the input and the limit.
+TEST(InputRanges, EveryRowsLimitsAreChecked) {
+    const Case base = sample();
+    int checked = 0;
+    for (const InputRow& r : input_schema()) {
+        if (r.kind == InputKind::text || r.kind == InputKind::integer) continue;
+        if (r.path.ends_with(".aero.alpha")) continue;  // its own message, tested elsewhere
+        const double max = std::numeric_limits<double>::max();
+        for (const double bad : {r.high == max ? 0.0 : r.high * 2 + 1,
+                                 r.low == -max || r.low <= 0 ? 0.0 : r.low / 2}) {
+            if (bad == 0.0) continue;
+            SCOPED_TRACE(std::string(r.path) + " = " + std::to_string(bad));
+            Case c = base;
+            std::string field(r.fortran);
+            switch (r.kind) {
+                case InputKind::real:
+                    r.access.real(c) = bad;
+                    break;
+                case InputKind::column: {
+                    auto& v = r.access.column(c);
+                    // The last point: an abscissa stays increasing.
+                    v.back() = bad > 0 ? bad : -bad;
+                    if (r.access.after_set) r.access.after_set(c);
+                    field += "(" + std::to_string(v.size()) + ")";
+                    break;
+                }
+                case InputKind::grid:
+                    r.access.grid(c).values[0] = bad;
+                    field += "(1,1)";
+                    break;
+                default:
+                    break;
+            }
+            const auto problems = validate_case(c);
+            const bool named = std::any_of(problems.begin(), problems.end(), [&](const auto& p) {
+                return p.field == field && p.message.find(range_text(r)) != std::string::npos;
+            });
+            EXPECT_TRUE(named) << problems_of(c);
+            const std::string by_path = refusal([&] {
+                if (auto e = check_input(c, r); !e.empty()) throw InputError(e);
+            });
+            EXPECT_NE(by_path.find(std::string(r.path)), std::string::npos) << by_path;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 60);
 }
 
 // --- Messages (issue 12: message floods) ---------------------------------------
