@@ -432,31 +432,31 @@ class DeckParser {
         c.titles.time_title = timei_;
         c.titles.area_title = areai_;
 
-        const auto n_tti = points("TTI", out);
-        auto& inf = c.decelerator.inflation;
-        inf.time = abscissae("TTI", n_tti);
-        inf.area = ordinates("SSPI", n_tti, "TTI", out);
-        inf.added_mass = ordinates("MMA", n_tti, "TTI", out);
-        inf.pitch_inertia = ordinates("IIYP", n_tti, "TTI", out);
-
-        const auto n_ttg = points("TTG", out);
-        c.gust = {abscissae("TTG", n_ttg), ordinates("VVG", n_ttg, "TTG", out)};
-
-        const auto n_aam = points("AAM", out);
-        const auto n_aamp = points("AAMP", out);
-        const auto n_aalpe = points("AALPE", out);
-        const auto n_aalppe = points("AALPPE", out);
-        auto table = [&](int k) {
-            const bool fore = k < 4;
-            return coefficients(kTables[k], fore ? "AAM" : "AAMP", fore ? n_aam : n_aamp,
-                                fore ? "AALPE" : "AALPPE", fore ? n_aalpe : n_aalppe, out);
-        };
-        c.forebody.aero = {table(0), table(1), table(2), table(3)};
-        c.decelerator.aero = {table(4), table(5), table(6), table(7)};
-
-        const auto n_ttens = points("TTENS", out);
-        c.riser.spring_constant = {abscissae("TTENS", n_ttens),
-                                   ordinates("KKS", n_ttens, "TTENS", out)};
+        // Each array fills the member of its schema row: an abscissa cut at
+        // its last increasing point, the arrays against it to as many values.
+        std::map<std::string, std::size_t> n;  // the points of each abscissa
+        for (const InputRow* r : deck_order()) {
+            if (r->deck.run_card != 0 || r->kind != InputKind::column) continue;
+            const std::string name(r->fortran);
+            if (r->abscissa.empty()) {
+                n[name] = points(name, out);
+                // The Mach and angle axes go with the coefficient tables.
+                if (!r->path.ends_with(".aero.mach") && !r->path.ends_with(".aero.alpha"))
+                    r->access.column(c) = abscissae(name, n[name]);
+            } else {
+                const std::string x(find_input(r->abscissa)->fortran);
+                r->access.column(c) = ordinates(name, n.at(x), x, out);
+            }
+        }
+        // The coefficient tables, on their body's axes (angles in degrees).
+        for (const InputRow* r : deck_order()) {
+            if (r->deck.run_card != 0 || r->kind != InputKind::grid) continue;
+            const std::string body(r->path.substr(0, r->path.find('.')));
+            const std::string mach(find_input(body + ".aero.mach")->fortran);
+            const std::string alpha(find_input(body + ".aero.alpha")->fortran);
+            r->access.grid(c) =
+                coefficients(std::string(r->fortran), mach, n.at(mach), alpha, n.at(alpha), out);
+        }
         return c;
     }
 
@@ -554,8 +554,6 @@ class DeckParser {
 
     static constexpr std::size_t kMachRows = 8;
     static constexpr std::size_t kAlphaColumns = 16;
-    static inline const std::string kTables[8] = {"CCA",  "CCN",  "CCM",  "CCMQ",
-                                                  "CCAP", "CCNP", "CCMP", "CCMQP"};
 
     std::string file_;
     // The deck's lines: views into the text parse_deck() was given, which
