@@ -63,6 +63,16 @@ TEST(Units, MetricMultiplesTheDegreeSignAndFeetSquared) {
     EXPECT_EQ(unit_list(Dimension::speed), "m/s, ft/s, kt or km/h");
 }
 
+// A bare number is refused for angles in case files: the hint says so.
+TEST(Units, AnAngleWithoutAUnitAsksForDegOrRad) {
+    EXPECT_EQ(error("-60", Dimension::angle),
+              "expected an angle in rad or deg (such as \"45 deg\"), found \"-60\" without a "
+              "unit (write \"-60 deg\" or \"-60 rad\")");
+    EXPECT_EQ(error("5", Dimension::angular_rate),
+              "expected an angular rate in rad/s or deg/s (such as \"9 deg/s\"), found \"5\" "
+              "without a unit (write \"5 deg/s\" or \"5 rad/s\")");
+}
+
 TEST(Units, AHugeValueIsNotEchoedWhole) {
     const std::string huge = "1" + std::string(5000, '0') + " m";
     const std::string e = error(huge, Dimension::length);

@@ -262,6 +262,15 @@ QuantityResult parse_quantity(std::string_view text, Dimension expected) {
     const std::string_view unit =
         trim(number.substr(static_cast<std::size_t>(end - number.data())));
     if (unit.empty()) {
+        if (expected == Dimension::angle || expected == Dimension::angular_rate) {
+            // Angles always carry their unit (a case file refuses bare numbers).
+            const std::string n(trim(text));
+            const bool rate = expected == Dimension::angular_rate;
+            return {std::nullopt, expected_text(expected) + ", found " + quoted(text) +
+                                      " without a unit (write \"" + clip(n) +
+                                      (rate ? " deg/s\" or \"" : " deg\" or \"") + clip(n) +
+                                      (rate ? " rad/s\")" : " rad\")")};
+        }
         return {std::nullopt, expected_text(expected) + ", found " + quoted(text) +
                                   " without a unit (write a bare number, without quotes, for " +
                                   std::string(si_unit(expected)) + ")"};
