@@ -19,9 +19,9 @@
 #include <gtest/gtest.h>
 
 #include "paraload/io/case/case_keys.hpp"
-#include "paraload/io/case_validation.hpp"
+#include "paraload/input/validation.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
-#include "paraload/io/units.hpp"
+#include "paraload/input/units.hpp"
 
 namespace paraload {
 namespace {
