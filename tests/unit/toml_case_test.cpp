@@ -18,10 +18,10 @@
 
 #include <gtest/gtest.h>
 
-#include "paraload/io/case/case_keys.hpp"
-#include "paraload/input/validation.hpp"
-#include "paraload/io/deck/deck_reader.hpp"
 #include "paraload/input/units.hpp"
+#include "paraload/input/validation.hpp"
+#include "paraload/io/case/case_keys.hpp"
+#include "paraload/io/deck/deck_reader.hpp"
 
 namespace paraload {
 namespace {
