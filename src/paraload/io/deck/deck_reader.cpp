@@ -16,7 +16,8 @@
 #include <sstream>
 #include <utility>
 
-#include "paraload/io/case_validation.hpp"
+#include "paraload/input/schema.hpp"
+#include "paraload/input/validation.hpp"
 #include "paraload/io/deck/fortran_field.hpp"
 
 namespace paraload {
@@ -122,9 +123,9 @@ class DeckParser {
             read_common();
             read_runs();
         } catch (const Stop&) {
-            throw InputError(problems_);
+            throw InputError(problems_, dropped_);
         }
-        if (!problems_.empty()) throw InputError(problems_);
+        if (!problems_.empty()) throw InputError(problems_, dropped_);
         return build();
     }
 
@@ -139,6 +140,11 @@ class DeckParser {
     };
 
     void add(int card, std::string field, std::string message) {
+        // Problems are found in card order: past the ones reported, count only.
+        if (problems_.size() >= kMaxReportedProblems) {
+            ++dropped_;
+            return;
+        }
         problems_.push_back(InputProblem{file_, card > 0 ? "card " + std::to_string(card) : "",
                                          std::move(field), std::move(message)});
     }
@@ -207,7 +213,7 @@ class DeckParser {
         if (blank(rest)) return;
         add(card.number, {},
             "expected blank " + columns(used_fields * kFieldWidth + 1, kColumns) +
-                " (the card holds only " + holds + "), found \"" + trim_right(rest) + "\"");
+                " (the card holds only " + holds + "), found \"" + clip(trim_right(rest)) + "\"");
     }
 
     std::vector<double> numeric_card(const Card& card, const std::vector<std::string>& names,
@@ -264,25 +270,29 @@ class DeckParser {
         atmos_ = text_card("ATMOS", "the atmosphere's name", common_cards_);
         timei_ = text_card("TIMEI", "title of the inflation-time table", common_cards_);
         areai_ = text_card("AREAI", "title of the drag-area table", common_cards_);
-        for (const char* name : {"TTI", "SSPI", "MMA", "IIYP"}) arrays_[name] = array(name, 16);
-        for (const char* name : {"TTG", "VVG", "AAM", "AAMP"}) arrays_[name] = array(name, 8);
-        for (const char* name : {"AALPE", "AALPPE"}) arrays_[name] = array(name, 16);
-        for (const auto& name : kTables) arrays_[name] = coefficient_table(name);
-        for (const char* name : {"TTENS", "KKS"}) arrays_[name] = array(name, 8);
+        // The arrays and tables, in the order and sizes of the schema's deck fields.
+        for (const InputRow* r : deck_order()) {
+            if (r->deck.run_card != 0) continue;
+            const std::string name(r->fortran);
+            if (r->kind == InputKind::column) arrays_[name] = array(name, r->deck.values);
+            if (r->kind == InputKind::grid) arrays_[name] = coefficient_table(name);
+        }
     }
 
+    // The run's numeric cards 1-9, each its fields' FORTRAN names in
+    // order: from the input schema's deck fields.
     static const std::vector<std::vector<std::string>>& case_cards() {
-        static const std::vector<std::vector<std::string>> cards = {
-            {"X", "Z", "THE", "THED", "V", "GAM", "HHH"},
-            {"THEP", "GAMP", "VP", "THEPD"},
-            {"TOR", "THEDU", "THEDL", "DTVC"},
-            {"APBAR", "XBAR", "ZBAR"},
-            {"S", "D", "M", "IY", "LTR", "C"},
-            {"DP", "MP", "IYP", "DTI", "TI"},
-            {"T", "DT1", "DT2", "DTP1", "DTP2", "TDTC", "TTT"},
-            {"LH1", "LH2", "A1BAR", "A2BAR", "B1BAR", "B2BAR"},
-            {"LS1", "LS2", "DLP", "KH1", "KH2"},
-        };
+        static const std::vector<std::vector<std::string>> cards = [] {
+            std::vector<std::vector<std::string>> v;
+            for (const InputRow* r : deck_order()) {
+                if (r->deck.run_card == 0 || r->kind == InputKind::text) continue;
+                if (static_cast<int>(v.size()) < r->deck.run_card) v.resize(r->deck.run_card);
+                auto& card = v[r->deck.run_card - 1];
+                if (static_cast<int>(card.size()) < r->deck.field) card.resize(r->deck.field);
+                card[r->deck.field - 1] = std::string(r->fortran);
+            }
+            return v;
+        }();
         return cards;
     }
 
@@ -320,7 +330,7 @@ class DeckParser {
             add(card.number, "X",
                 "expected the end card (1. in columns 1-2, the rest blank) or a run's X other "
                 "than 1, found X = 1 with \"" +
-                    trim_right(rest) +
+                    clip(trim_right(rest)) +
                     "\" after it (the 1973 program ends the deck at any card whose X is 1)");
         }
         if (run == 1) {
@@ -422,31 +432,31 @@ class DeckParser {
         c.titles.time_title = timei_;
         c.titles.area_title = areai_;
 
-        const auto n_tti = points("TTI", out);
-        auto& inf = c.decelerator.inflation;
-        inf.time = abscissae("TTI", n_tti);
-        inf.area = ordinates("SSPI", n_tti, "TTI", out);
-        inf.added_mass = ordinates("MMA", n_tti, "TTI", out);
-        inf.pitch_inertia = ordinates("IIYP", n_tti, "TTI", out);
-
-        const auto n_ttg = points("TTG", out);
-        c.gust = {abscissae("TTG", n_ttg), ordinates("VVG", n_ttg, "TTG", out)};
-
-        const auto n_aam = points("AAM", out);
-        const auto n_aamp = points("AAMP", out);
-        const auto n_aalpe = points("AALPE", out);
-        const auto n_aalppe = points("AALPPE", out);
-        auto table = [&](int k) {
-            const bool fore = k < 4;
-            return coefficients(kTables[k], fore ? "AAM" : "AAMP", fore ? n_aam : n_aamp,
-                                fore ? "AALPE" : "AALPPE", fore ? n_aalpe : n_aalppe, out);
-        };
-        c.forebody.aero = {table(0), table(1), table(2), table(3)};
-        c.decelerator.aero = {table(4), table(5), table(6), table(7)};
-
-        const auto n_ttens = points("TTENS", out);
-        c.riser.spring_constant = {abscissae("TTENS", n_ttens),
-                                   ordinates("KKS", n_ttens, "TTENS", out)};
+        // Each array fills the member of its schema row: an abscissa cut at
+        // its last increasing point, the arrays against it to as many values.
+        std::map<std::string, std::size_t> n;  // the points of each abscissa
+        for (const InputRow* r : deck_order()) {
+            if (r->deck.run_card != 0 || r->kind != InputKind::column) continue;
+            const std::string name(r->fortran);
+            if (r->abscissa.empty()) {
+                n[name] = points(name, out);
+                // The Mach and angle axes go with the coefficient tables.
+                if (!r->path.ends_with(".aero.mach") && !r->path.ends_with(".aero.alpha"))
+                    r->access.column(c) = abscissae(name, n[name]);
+            } else {
+                const std::string x(find_input(r->abscissa)->fortran);
+                r->access.column(c) = ordinates(name, n.at(x), x, out);
+            }
+        }
+        // The coefficient tables, on their body's axes (angles in degrees).
+        for (const InputRow* r : deck_order()) {
+            if (r->deck.run_card != 0 || r->kind != InputKind::grid) continue;
+            const std::string body(r->path.substr(0, r->path.find('.')));
+            const std::string mach(find_input(body + ".aero.mach")->fortran);
+            const std::string alpha(find_input(body + ".aero.alpha")->fortran);
+            r->access.grid(c) =
+                coefficients(std::string(r->fortran), mach, n.at(mach), alpha, n.at(alpha), out);
+        }
         return c;
     }
 
@@ -465,58 +475,19 @@ class DeckParser {
         c.titles.header = r.header;
         c.titles.condition = r.condition;
 
-        auto& in = c.initial;
-        in.range = v("X");
-        in.altitude = v("Z");
-        in.pitch = v("THE") * kRadPerDeg;
-        in.pitch_rate = v("THED") * kRadPerDeg;
-        in.speed = v("V");
-        in.flight_path = v("GAM") * kRadPerDeg;
-        c.run.end_altitude = v("HHH");
-        in.decel_pitch = v("THEP") * kRadPerDeg;
-        in.decel_flight_path = v("GAMP") * kRadPerDeg;
-        in.decel_speed = v("VP");
-        in.decel_pitch_rate = v("THEPD") * kRadPerDeg;
-
-        c.reaction_control = {v("TOR"), v("THEDU") * kRadPerDeg, v("THEDL") * kRadPerDeg,
-                              v("DTVC")};
-
-        c.decelerator.confluence_offset_input = v("APBAR");
-        c.forebody.cg_axial = v("XBAR");
-        c.forebody.cg_lateral = v("ZBAR");
-
-        c.forebody.reference_area = v("S");
-        c.forebody.reference_length = v("D");
-        c.forebody.mass = v("M");
-        c.forebody.pitch_inertia = v("IY");
-        c.riser.length = v("LTR");
-        c.riser.damping = v("C");
-
-        c.decelerator.reference_length = v("DP");
-        c.decelerator.mass = v("MP");
-        c.decelerator.pitch_inertia_input = v("IYP");
-        c.decelerator.inflation_duration = v("DTI");
-        c.decelerator.inflation_start = v("TI");
-
-        c.run.start_time = v("T");
-        c.run.step1 = v("DT1");
-        c.run.step2 = v("DT2");
-        c.run.print_every1 = steps(r, "DTP1", out);
-        c.run.print_every2 = steps(r, "DTP2", out);
-        c.run.step_switch_time = v("TDTC");
-        c.run.end_time = v("TTT");
-
-        auto& br = c.bridle;
-        br.leg1_length = v("LH1");
-        br.leg2_length = v("LH2");
-        br.attach1_axial = v("A1BAR");
-        br.attach2_axial = v("A2BAR");
-        br.attach1_lateral = v("B1BAR");
-        br.attach2_lateral = v("B2BAR");
-
-        c.suspension = {v("LS1"), v("LS2"), v("DLP")};
-        br.leg1_stiffness = v("KH1");
-        br.leg2_stiffness = v("KH2");
+        // Each field fills the member of its schema row; angles and rates
+        // are degrees on the cards.
+        for (const InputRow* row : deck_order()) {
+            if (row->deck.run_card == 0) continue;
+            const std::string name(row->fortran);
+            if (row->kind == InputKind::real) {
+                row->access.real(c) =
+                    row->angular() ? v(name.c_str()) * kRadPerDeg : v(name.c_str());
+            } else if (row->kind == InputKind::integer) {
+                // DTP1, DTP2 are read as reals and used as step counts.
+                row->access.integer(c) = steps(r, name, out);
+            }
+        }
 
         c.origin = {file_, run_number, r.first_card};
         return c;
@@ -583,8 +554,6 @@ class DeckParser {
 
     static constexpr std::size_t kMachRows = 8;
     static constexpr std::size_t kAlphaColumns = 16;
-    static inline const std::string kTables[8] = {"CCA",  "CCN",  "CCM",  "CCMQ",
-                                                  "CCAP", "CCNP", "CCMP", "CCMQP"};
 
     std::string file_;
     // The deck's lines: views into the text parse_deck() was given, which
@@ -592,6 +561,7 @@ class DeckParser {
     std::vector<std::string_view> lines_;
     std::size_t next_ = 0;
     std::vector<InputProblem> problems_;
+    std::size_t dropped_ = 0;  // problems found past the kMaxReportedProblems kept
     CardMap common_cards_;
     std::string atmos_, timei_, areai_;
     std::map<std::string, std::vector<double>> arrays_;
