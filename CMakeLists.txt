@@ -11,6 +11,7 @@ endif()
 
 option(PARALOAD_WERROR "Treat warnings as errors" ON)
 option(PARALOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PARALOAD_TSAN "Build with ThreadSanitizer (.ci/tsan)" OFF)
 option(PARALOAD_BENCH "Build the Google Benchmark targets" OFF)
 option(PARALOAD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; fuzz/README.md)" OFF)
 
@@ -31,6 +32,18 @@ if(PARALOAD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
+if(PARALOAD_TSAN)
+  if(PARALOAD_SANITIZE)
+    message(FATAL_ERROR "PARALOAD_TSAN and PARALOAD_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(PARALOAD_SANITIZE OR PARALOAD_TSAN)
+  set(PARALOAD_ANY_SANITIZER ON)
+else()
+  set(PARALOAD_ANY_SANITIZER OFF)
+endif()
 
 # Link-time optimisation (GCC, Release, not under the sanitizers): the
 # right-hand side's parts call each other across files (the bridle's passes
@@ -39,7 +52,7 @@ endif()
 # hand side (docs/numerics.md, "Speed"). With -ffp-contract=off the
 # arithmetic is the same: every listing, CSV and summary is byte-identical.
 option(PARALOAD_LTO "Link-time optimisation of Release builds (GCC)" ON)
-if(PARALOAD_LTO AND NOT PARALOAD_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release"
+if(PARALOAD_LTO AND NOT PARALOAD_ANY_SANITIZER AND CMAKE_BUILD_TYPE STREQUAL "Release"
    AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   include(CheckIPOSupported)
   check_ipo_supported(RESULT PARALOAD_IPO_SUPPORTED OUTPUT PARALOAD_IPO_MESSAGE LANGUAGES CXX)
@@ -60,14 +73,17 @@ add_library(paraload_toml INTERFACE)
 target_include_directories(paraload_toml SYSTEM INTERFACE ${TOMLPLUSPLUS_INCLUDE_DIR})
 target_compile_definitions(paraload_toml INTERFACE TOML_HEADER_ONLY=1)
 find_package(nlohmann_json REQUIRED)
+include(GNUInstallDirs)
 
-# The library: physics, run control and file formats. No part of the physics
-# does I/O; io/ holds the readers and writers.
-file(GLOB_RECURSE PARALOAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/paraload/*.cpp)
-add_library(paraload_core STATIC ${PARALOAD_SOURCES})
-target_include_directories(paraload_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(paraload_core PUBLIC Eigen3::Eigen Boost::headers paraload_toml
-                      nlohmann_json::nlohmann_json)
+# The library, one target a layer (cmake/paraload_layers.cmake has the table
+# and docs/architecture.md the picture): input <- physics <- integrate <- run
+# <- io, study beside io, and the umbrella paraload::paraload. No part of the
+# physics does I/O; io/ holds the readers and writers. The `layering` test
+# checks that each folder includes only what its layer links.
+include(cmake/paraload_library.cmake)
+add_custom_target(check_layering
+  COMMAND ${CMAKE_COMMAND} -DPARALOAD_ROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMENT "Checking the includes of src/paraload/ and app/ against cmake/paraload_layers.cmake")
 
 # The command line; the sample deck is built in, for `paraload run` alone.
 file(READ ${CMAKE_SOURCE_DIR}/examples/sample.deck PARALOAD_DEFAULT_DECK)
@@ -76,7 +92,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 add_executable(paraload app/main.cpp app/run_command.cpp app/convert_command.cpp
                         app/plot_command.cpp)
 target_include_directories(paraload PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(paraload PRIVATE paraload_core CLI11::CLI11)
+target_link_libraries(paraload PRIVATE paraload_io CLI11::CLI11)
 # The C++ runtime linked in: a run of the sample spends more time starting
 # than computing, and loading and relocating libstdc++.so is the largest part
 # of the start (docs/numerics.md, "Speed"). libc and libm stay shared: a
@@ -95,18 +111,17 @@ option(PARALOAD_FAST_START "Link the paraload command non-PIE, without unreachab
 # The two above for a command: paraload, and bench/startup_floor, which
 # measures the start of a program linked as paraload is.
 function(paraload_command_link target)
-  if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_SANITIZE)
+  if(PARALOAD_STATIC_RUNTIME AND NOT PARALOAD_ANY_SANITIZER)
     target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc)
   endif()
-  if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
+  if(PARALOAD_FAST_START AND NOT PARALOAD_ANY_SANITIZER)
     target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections)
     target_link_options(${target} PRIVATE -no-pie -Wl,--gc-sections)
   endif()
 endfunction()
-if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
-  target_compile_options(paraload_core PRIVATE -ffunction-sections -fdata-sections)
-endif()
 paraload_command_link(paraload)
+
+include(cmake/paraload_install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "paraload/case.hpp"
+#include "paraload/dynamics/initial_geometry_report.hpp"
 #include "paraload/model_options.hpp"
-#include "paraload/run/print_record.hpp"
 #include "paraload/tether/bridle_geometry.hpp"
 #include "paraload/tether/suspension_lines.hpp"
 #include "paraload/tether/tether_solver.hpp"
