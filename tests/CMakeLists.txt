@@ -16,6 +16,16 @@ target_compile_definitions(paraload_test_support INTERFACE
 # (.ci/tsan) builds the libraries and this test only.
 set(PARALOAD_CONCURRENCY_TEST ${CMAKE_CURRENT_SOURCE_DIR}/invariants/concurrency_test.cpp)
 
+# The libraries linked into a loadable module, as a Python module would link
+# them: fails to link if they are not position-independent. Not in the
+# sanitizer builds (a second instrumented copy of the library loaded beside
+# the first is what their ODR checks report).
+if(NOT PARALOAD_ANY_SANITIZER)
+  add_library(shared_object_probe MODULE packaging/shared_object_probe.cpp)
+  target_link_libraries(shared_object_probe PRIVATE paraload::paraload)
+  target_link_options(shared_object_probe PRIVATE -Wl,--no-undefined)
+endif()
+
 # One binary per tier; every test file of a tier is globbed in.
 foreach(tier unit invariants validation)
   file(GLOB ${tier}_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*.cpp)
@@ -24,6 +34,12 @@ foreach(tier unit invariants validation)
     add_executable(${tier}_tests ${${tier}_sources})
     target_link_libraries(${tier}_tests PRIVATE paraload_test_support)
     add_dependencies(${tier}_tests paraload)
+    if(tier STREQUAL "unit" AND TARGET shared_object_probe)
+      target_compile_definitions(unit_tests PRIVATE
+        PARALOAD_SHARED_OBJECT_PROBE="$<TARGET_FILE:shared_object_probe>")
+      target_link_libraries(unit_tests PRIVATE ${CMAKE_DL_LIBS})
+      add_dependencies(unit_tests shared_object_probe)
+    endif()
     gtest_discover_tests(${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
