@@ -89,10 +89,15 @@ add_custom_target(check_layering
 file(READ ${CMAKE_SOURCE_DIR}/examples/sample.deck PARALOAD_DEFAULT_DECK)
 configure_file(app/default_case.hpp.in ${CMAKE_BINARY_DIR}/generated/default_case.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/sample.deck)
-add_executable(paraload app/main.cpp app/run_command.cpp app/convert_command.cpp
-                        app/plot_command.cpp)
+# Every app/*.cpp is a part of the command (a new subcommand's file lands
+# without a CMake edit); it links io and, once there is one, the study layer.
+file(GLOB PARALOAD_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+add_executable(paraload ${PARALOAD_APP_SOURCES})
 target_include_directories(paraload PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(paraload PRIVATE paraload_io CLI11::CLI11)
+if(TARGET paraload_study)
+  target_link_libraries(paraload PRIVATE paraload_study)
+endif()
 # The C++ runtime linked in: a run of the sample spends more time starting
 # than computing, and loading and relocating libstdc++.so is the largest part
 # of the start (docs/numerics.md, "Speed"). libc and libm stay shared: a
