@@ -28,22 +28,31 @@ inline ForebodyMassMatrix forebody_mass_matrix(const Forebody& fb, const Attitud
 // M a = e solved by eliminating X'' and Z'' from the theta equation (the
 // Schur complement): with D11 = D22 = m and D12 = 0 that is the whole of
 // Crout's reduction, hand-written because the pivot is the quantity to
-// check. Unchecked: a near-zero pivot gives huge or non-finite values.
-inline void solve_forebody_unchecked(const ForebodyMassMatrix& m, const double e[3],
-                                     BodyAcceleration& a) {
-    const double pivot = m.pitch_inertia - (m.d13 * m.d13 + m.d23 * m.d23) / m.mass;
-    a.pitch = (e[2] - m.d13 * e[0] / m.mass - m.d23 * e[1] / m.mass) / pivot;
-    a.x = (e[0] - m.d13 * a.pitch) / m.mass;
-    a.z = (e[1] - m.d23 * a.pitch) / m.mass;
+// check. Refused (false, `a` untouched) when the pivot has no usable size:
+// CROUT's EPS = 1e-12, relative to the inertia here. (The matrix's entries
+// as scalars: the right-hand side's hot path keeps them in registers.)
+inline bool solve_forebody(double mass, double d13, double d23, double inertia, const double e[3],
+                           BodyAcceleration& a) {
+    const double pivot = inertia - (d13 * d13 + d23 * d23) / mass;
+    if (!(std::fabs(pivot) > 1e-12 * std::fabs(inertia))) return false;
+    a.pitch = (e[2] - d13 * e[0] / mass - d23 * e[1] / mass) / pivot;
+    a.x = (e[0] - d13 * a.pitch) / mass;
+    a.z = (e[1] - d23 * a.pitch) / mass;
+    return true;
+}
+inline bool solve_forebody(const ForebodyMassMatrix& m, const double e[3], BodyAcceleration& a) {
+    return solve_forebody(m.mass, m.d13, m.d23, m.pitch_inertia, e, a);
 }
 
-// The same, refused (false, `a` untouched) when the pivot has no usable
-// size: CROUT's EPS = 1e-12, relative to the inertia here.
-inline bool solve_forebody(const ForebodyMassMatrix& m, const double e[3], BodyAcceleration& a) {
-    const double pivot = m.pitch_inertia - (m.d13 * m.d13 + m.d23 * m.d23) / m.mass;
-    if (!(std::fabs(pivot) > 1e-12 * std::fabs(m.pitch_inertia))) return false;
-    solve_forebody_unchecked(m, e, a);
-    return true;
+// The same without the check: a near-zero pivot gives huge or non-finite
+// values.
+inline void solve_forebody_unchecked(const ForebodyMassMatrix& m, const double e[3],
+                                     BodyAcceleration& a) {
+    const double mass = m.mass, d13 = m.d13, d23 = m.d23;
+    const double pivot = m.pitch_inertia - (d13 * d13 + d23 * d23) / mass;
+    a.pitch = (e[2] - d13 * e[0] / mass - d23 * e[1] / mass) / pivot;
+    a.x = (e[0] - d13 * a.pitch) / mass;
+    a.z = (e[1] - d23 * a.pitch) / mass;
 }
 
 // d(LT)/d(theta) and d(LT)/d(theta_p), times LT: the riser's pull P turns

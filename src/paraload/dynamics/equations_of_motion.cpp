@@ -104,7 +104,8 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
         fm.d23 * rate2 + pull * r.A / r.LT + out.forebody_forces.x,
         -fm.d13 * rate2 + pull * r.B / r.LT - fm.mass * out.gravity + out.forebody_forces.z,
         -out.gravity * fm.d23 - pull * arms.forebody / r.LT + out.forebody_forces.pitch};
-    out.singular = !solve_forebody(fm, e, out.acceleration.forebody);
+    out.singular =
+        !solve_forebody(fm.mass, fm.d13, fm.d23, fb.pitch_inertia, e, out.acceleration.forebody);
 
     // 9) the decelerator, eq. 93; its added mass is in the inertia, not the weight
     const double mp = out.decel_mass;
