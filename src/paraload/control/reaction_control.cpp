@@ -59,3 +59,92 @@ double reaction_torque_at(const ReactionControlState& s, double t, const Reactio
 }
 
 }  // namespace paraload
+
+namespace paraload {
+namespace {
+
+// The sign of the rate the torque opposes: +1 for a negative torque.
+double opposed_sign(const ReactionControlState& s) {
+    return s.torque > 0. ? -1. : 1.;
+}
+
+}  // namespace
+
+ReactionControlSwitches reaction_control_switches(const ReactionControlState& s) {
+    using Phase = ReactionControlState::Phase;
+    switch (s.phase) {
+        case Phase::off:
+            return {{ReactionControlSwitch::on, ReactionControlSwitch::on}, 1};
+        case Phase::full:
+            return {{ReactionControlSwitch::ramp, ReactionControlSwitch::ramp}, 1};
+        case Phase::ramp:
+            return {{ReactionControlSwitch::full_again, ReactionControlSwitch::reverse}, 2};
+    }
+    return {};
+}
+
+double reaction_control_switching(const ReactionControlState& s, ReactionControlSwitch w,
+                                  double rate, const ReactionControl& p) {
+    switch (w) {
+        case ReactionControlSwitch::on:
+            return std::fabs(rate) - p.rate_on;
+        case ReactionControlSwitch::ramp:
+            return p.rate_off - std::fabs(rate);
+        case ReactionControlSwitch::full_again:
+            return std::fabs(rate) - p.rate_off;
+        case ReactionControlSwitch::reverse:
+            return -opposed_sign(s) * rate;
+    }
+    return -1.;
+}
+
+bool reaction_control_due(const ReactionControlState& s, ReactionControlSwitch w, double rate,
+                          const ReactionControl& p) {
+    const double g = reaction_control_switching(s, w, rate, p);
+    const bool strict =
+        w == ReactionControlSwitch::full_again || w == ReactionControlSwitch::reverse;
+    return strict ? g > 0. : g >= 0.;
+}
+
+ReactionControlState reaction_control_after(const ReactionControlState& s, ReactionControlSwitch w,
+                                            double rate, double t, const ReactionControl& p) {
+    using Phase = ReactionControlState::Phase;
+    ReactionControlState n = s;
+    const double tor = p.max_torque;
+    switch (w) {
+        case ReactionControlSwitch::on:
+        case ReactionControlSwitch::full_again:
+            n.phase = Phase::full;
+            n.torque = rate > 0. ? -tor : tor;
+            n.held_until = t;
+            break;
+        case ReactionControlSwitch::ramp:
+            n.held_until = t;
+            if (p.valve_close_time > 0.) {
+                n.phase = Phase::ramp;  // from full torque, against the rate
+                n.torque = rate > 0. ? -tor : tor;
+            } else {
+                n.phase = Phase::off;
+                n.torque = 0.;
+            }
+            break;
+        case ReactionControlSwitch::reverse:
+            n.torque = -s.torque;
+            break;
+    }
+    return n;
+}
+
+double reaction_control_off_time(const ReactionControlState& s, const ReactionControl& p) {
+    return s.phase == ReactionControlState::Phase::ramp ? s.held_until + p.valve_close_time
+                                                        : HUGE_VAL;
+}
+
+ReactionControlState reaction_control_switched_off(const ReactionControlState& s) {
+    ReactionControlState n = s;
+    n.phase = ReactionControlState::Phase::off;
+    n.torque = 0.;
+    return n;
+}
+
+}  // namespace paraload

@@ -54,8 +54,6 @@ class AdaptiveRun {
     void run();
 
   private:
-    using Phase = ReactionControlState::Phase;
-
     static Stepper make_stepper(const IntegratorSettings& s) {
         if constexpr (std::is_same_v<Stepper, Ros34pw2Stepper>)
             return Stepper(s.rtol, s.atol, s.jacobian_age);
@@ -121,6 +119,39 @@ class AdaptiveRun {
     }
     // Applies a state event found at the current time.
     void apply_state_event(Found what);
+    void switch_reaction_control(ReactionControlSwitch w);
+    // Whether `w` would take back, at the instant it was made, the switch
+    // made at the current time: the state then lies within the location's
+    // rounding of the threshold on either side, and switching back at once
+    // would chatter without advancing. Such a switch is watched again after
+    // a dwell of kDwellTolerances event tolerances.
+    bool switches_back(ReactionControlSwitch w) const {
+        return switched_at_ == t_ &&
+               reaction_control_after(rcs_, w, x_[8], t_, rcs_params_).phase == left_phase_;
+    }
+    static constexpr double kDwellTolerances = 1000;
+    double switched_at_ = -HUGE_VAL;
+    ReactionControlState::Phase left_phase_ = ReactionControlState::Phase::off;
+    bool dwell_needed_ = false;
+    static Found found_of(ReactionControlSwitch w) {
+        switch (w) {
+            case ReactionControlSwitch::on:
+                return Found::rcs_on;
+            case ReactionControlSwitch::ramp:
+                return Found::rcs_ramp;
+            case ReactionControlSwitch::full_again:
+                return Found::rcs_full_again;
+            case ReactionControlSwitch::reverse:
+                return Found::rcs_reverse;
+        }
+        return Found::none;
+    }
+    static ReactionControlSwitch switch_of(Found f) {
+        return f == Found::rcs_on           ? ReactionControlSwitch::on
+               : f == Found::rcs_ramp       ? ReactionControlSwitch::ramp
+               : f == Found::rcs_full_again ? ReactionControlSwitch::full_again
+                                            : ReactionControlSwitch::reverse;
+    }
     void restart();
     double next_stop() const;
     void finish(EndReason why);
@@ -172,8 +203,7 @@ template <typename Stepper>
 double AdaptiveRun<Stepper>::next_stop() const {
     double stop = rc_.end_time;
     if (next_stop_index_ < stops_.size()) stop = std::min(stop, stops_[next_stop_index_].time);
-    if (rcs_active_ && rcs_.phase == Phase::ramp)
-        stop = std::min(stop, rcs_.held_until + rcs_params_.valve_close_time);
+    if (rcs_active_) stop = std::min(stop, reaction_control_off_time(rcs_, rcs_params_));
     if (target_.active) stop = std::min(stop, target_.time);
     return stop;
 }
@@ -184,9 +214,18 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
     Detection best;
     const double tol = set_.event_time_tolerance;
     IntegratorStats& st = result_.stats;
+    // g < 0 before the event, >= 0 on the triggered side. A step that starts
+    // on the triggered side (a step ended at a located switch lies within
+    // the event tolerance of it, on either side) and stays there has the
+    // switch at its start (before = after = t0); one that starts there and
+    // leaves had only the location's rounding, and the state is past the
+    // threshold by itself.
     auto state_fn = [&](auto&& g, Found what, bool triggered_before, bool triggered_after) {
-        if (triggered_before || !triggered_after) return;
-        // g < 0 before the event, >= 0 on the triggered side.
+        if (!triggered_after) return;
+        if (triggered_before) {
+            consider(best, what, {t0, t0, 0});
+            return;
+        }
         const double ga = std::min(g(x0), -1e-300);
         const double gb = g(x1);
         consider(best, what,
@@ -199,21 +238,34 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
         state_fn(g, Found::altitude, x0[1] < rc_.end_altitude, x1[1] < rc_.end_altitude);
     }
     if (rcs_active_) {
-        const double on = rcs_params_.rate_on, off = rcs_params_.rate_off;
-        auto rate = [](const StateVector& x) { return x[8]; };
-        if (rcs_.phase == Phase::off) {
-            auto g = [&](const StateVector& x) { return std::fabs(rate(x)) - on; };
-            state_fn(g, Found::rcs_on, g(x0) >= 0., g(x1) >= 0.);
-        } else if (rcs_.phase == Phase::full) {
-            auto g = [&](const StateVector& x) { return off - std::fabs(rate(x)); };
-            state_fn(g, Found::rcs_ramp, g(x0) >= 0., g(x1) >= 0.);
-        } else {
-            auto g = [&](const StateVector& x) { return std::fabs(rate(x)) - off; };
-            state_fn(g, Found::rcs_full_again, g(x0) > 0., g(x1) > 0.);
-            // the torque follows the sign of THED
-            const double sign = rcs_.torque > 0. ? -1. : 1.;  // the rate's sign it opposes
-            auto r = [&](const StateVector& x) { return -sign * rate(x); };
-            state_fn(r, Found::rcs_reverse, r(x0) > 0., r(x1) > 0.);
+        // The reaction control's switches of its phase (control/reaction_control.hpp).
+        const ReactionControlSwitches sw = reaction_control_switches(rcs_);
+        for (int i = 0; i < sw.count; ++i) {
+            const ReactionControlSwitch w = sw.list[i];
+            auto g = [&](const StateVector& x) {
+                return reaction_control_switching(rcs_, w, x[8], rcs_params_);
+            };
+            const bool due_before = reaction_control_due(rcs_, w, x0[8], rcs_params_);
+            const bool due_after = reaction_control_due(rcs_, w, x1[8], rcs_params_);
+            if (switches_back(w)) {
+                // Within the location's rounding of the switch just made:
+                // not taken back at the same instant (dwell()).
+                if (due_before || !due_after) {
+                    if (due_before && due_after) dwell_needed_ = true;
+                    continue;
+                }
+                Detection located;
+                std::swap(best, located);
+                state_fn(g, found_of(w), false, true);
+                std::swap(best, located);
+                if (located.before - t0 <= tol) {
+                    dwell_needed_ = true;
+                    continue;
+                }
+                consider(best, located.what, {located.before, located.after, 0});
+                continue;
+            }
+            state_fn(g, found_of(w), due_before, due_after);
         }
     }
     // The riser and the bridle: from evaluations on the dense output.
@@ -324,32 +376,15 @@ void AdaptiveRun<Stepper>::restart() {
 
 template <typename Stepper>
 void AdaptiveRun<Stepper>::apply_state_event(Found what) {
+    switch_reaction_control(switch_of(what));
+}
+
+template <typename Stepper>
+void AdaptiveRun<Stepper>::switch_reaction_control(ReactionControlSwitch w) {
     const ReactionControlState before = rcs_;
-    const double rate = x_[8];
-    const double tor = rcs_params_.max_torque;
-    switch (what) {
-        case Found::rcs_on:
-        case Found::rcs_full_again:
-            rcs_.phase = Phase::full;
-            rcs_.torque = rate > 0. ? -tor : tor;
-            rcs_.held_until = t_;
-            break;
-        case Found::rcs_ramp:
-            rcs_.held_until = t_;
-            if (rcs_params_.valve_close_time > 0.) {
-                rcs_.phase = Phase::ramp;
-                rcs_.torque = rate > 0. ? -tor : tor;
-            } else {
-                rcs_.phase = Phase::off;
-                rcs_.torque = 0.;
-            }
-            break;
-        case Found::rcs_reverse:
-            rcs_.torque = -rcs_.torque;
-            break;
-        default:
-            return;
-    }
+    rcs_ = reaction_control_after(rcs_, w, x_[8], t_, rcs_params_);
+    switched_at_ = t_;
+    left_phase_ = before.phase;
     if (auto ev = reaction_control_event(t_, before, rcs_, rcs_params_, true))
         result_.events.push_back(*ev);
     restart();
@@ -582,8 +617,29 @@ void AdaptiveRun<Stepper>::run() {
         const double t1 = landing ? stop : t_ + h;
         const Evaluation e1 = stage_;
         // Events inside the step?
+        dwell_needed_ = false;
         const Detection d = detect(t_, x_, e_, t1, x1, e1);
+        const double dwell_end = t_ + kDwellTolerances * tol;
+        if (dwell_needed_ && t1 > dwell_end && (d.what == Found::none || d.before > dwell_end)) {
+            target_ = {true, Found::none, dwell_end, dwell_end, 1};
+            h_ = h;
+            continue;
+        }
         const bool tether_event = d.what == Found::riser || d.what == Found::bridle;
+        if (d.what == Found::altitude && d.after == t_) {
+            finish(EndReason::end_altitude);
+            break;
+        }
+        if (d.what != Found::none && !tether_event && d.what != Found::altitude &&
+            d.before - t_ <= tol) {
+            // A switch due at the step's start, or within the event tolerance
+            // of it: made there (a step to it would be too short for the
+            // step-size control), and the step tried again.
+            target_ = {};
+            h_ = h;
+            apply_state_event(d.what);
+            continue;
+        }
         if (d.what != Found::none && t1 - d.before > tol &&
             (!target_.active || target_.attempts < kMaxAttempts)) {
             // Step again, to end where the event is: just before it for the
@@ -628,11 +684,9 @@ void AdaptiveRun<Stepper>::run() {
             const Stop& s = stops_[next_stop_index_++];
             result_.events.push_back({s.time, s.kind, s.description, true});
         }
-        if (rcs_active_ && rcs_.phase == Phase::ramp &&
-            t_ >= rcs_.held_until + rcs_params_.valve_close_time) {
+        if (rcs_active_ && t_ >= reaction_control_off_time(rcs_, rcs_params_)) {
             const ReactionControlState before = rcs_;
-            rcs_.phase = Phase::off;
-            rcs_.torque = 0.;
+            rcs_ = reaction_control_switched_off(rcs_);
             if (auto ev = reaction_control_event(t_, before, rcs_, rcs_params_, true))
                 result_.events.push_back(*ev);
             restart();
