@@ -134,6 +134,15 @@ RunSummary SummaryRecorder::finish(const RunResult& result, double wall_time_s) 
     }
     out.not_converged_all_calls = have_total ? total : listed;
 
+    // The run's own peak tension: under dopri5 and ros34pw2 each maximum
+    // that may be the peak is located on the dense output, and the printed
+    // rows and event states count too; the accepted states seen here are a
+    // subset of what it covers.
+    if (result.peak_tension > out.tension.magnitude || !out.tension.observed) {
+        if (std::isfinite(result.peak_tension) && result.peak_tension > 0.)
+            out.tension = {result.peak_tension, result.peak_tension, result.peak_tension_time,
+                           true};
+    }
     out.end_reason = result.end_reason;
     const bool have_final =
         result.final_block >= 0 && result.final_block < static_cast<int>(result.blocks.size());

@@ -19,6 +19,14 @@ void append_value(std::string& line, double v) {
 
 }  // namespace
 
+bool same_row(const PrintRecord& a, const PrintRecord& b) {
+    for (const PrintColumn& column : kPrintColumnTable) {
+        const double x = a.*column.field, y = b.*column.field;
+        if (!(x == y) && !(std::isnan(x) && std::isnan(y))) return false;
+    }
+    return true;
+}
+
 void write_csv_header(std::ostream& out) {
     std::string line = "RUN";
     for (const PrintColumn& column : kPrintColumnTable) {
@@ -32,7 +40,13 @@ void write_csv_header(std::ostream& out) {
 void write_csv_rows(std::ostream& out, const RunResult& result) {
     const std::string run = std::to_string(result.run_number);
     std::string line;
-    for (const PrintRecord& block : result.blocks) {
+    for (std::size_t i = 0; i < result.blocks.size(); ++i) {
+        const PrintRecord& block = result.blocks[i];
+        // The final block repeats the last scheduled row when the run ends
+        // on the schedule (an adaptive run ending at T = TTT): once is enough.
+        if (i > 0 && static_cast<int>(i) == result.final_block &&
+            same_row(block, result.blocks[i - 1]))
+            continue;
         line = run;
         for (const PrintColumn& column : kPrintColumnTable) {
             line += ',';

@@ -16,8 +16,12 @@ namespace paraload {
 
 void write_csv_header(std::ostream& out);
 
-// Every printed block, including the one after "RUN ENDED BY CONSTRAINT";
-// the first column is result.run_number.
+// Every column equal (NaN equal to NaN).
+bool same_row(const PrintRecord& a, const PrintRecord& b);
+
+// Every printed block, including the one after "RUN ENDED BY CONSTRAINT"
+// unless it repeats the row before it exactly (an adaptive run that ends
+// at T = TTT on the print schedule); the first column is result.run_number.
 void write_csv_rows(std::ostream& out, const RunResult& result);
 
 }  // namespace paraload

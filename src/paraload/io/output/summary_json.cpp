@@ -99,18 +99,26 @@ std::string peak_text(const Peak& p, const char* value_format, const char* unit)
     return format(value_format, p.value) + " " + unit + format(" at T = %.3f s", p.time);
 }
 
-const char* end_text(EndReason r) {
+// A located end (adaptive runs) is at T = TTT or Z = HHH; a fixed step's
+// is the first step past it.
+const char* end_text(EndReason r, bool located) {
     switch (r) {
         case EndReason::end_time:
-            return "time (T > TTT)";
+            return located ? "time (T = TTT)" : "time (T > TTT)";
         case EndReason::end_altitude:
-            return "altitude (Z < HHH)";
+            return located ? "altitude (Z = HHH)" : "altitude (Z < HHH)";
         case EndReason::numerical_failure:
             return "numerical failure";
         case EndReason::interrupted:
             return "interruption (signal)";
     }
     return "?";
+}
+
+bool end_located(const RunSummary& s) {
+    for (const Event& e : s.events)
+        if (e.kind == EventKind::end_time || e.kind == EventKind::end_altitude) return e.located;
+    return false;
 }
 
 }  // namespace
@@ -171,8 +179,9 @@ void print_summary(std::ostream& out, const RunSummary& s) {
                 format(" T = %.3f s, altitude %.1f m, range %.1f m\n", s.end_time, s.end_altitude,
                        s.end_range);
     else
-        text += format("  ended by %s at T = %.3f s, altitude %.1f m, range %.1f m\n",
-                       end_text(s.end_reason), s.end_time, s.end_altitude, s.end_range);
+        text +=
+            format("  ended by %s at T = %.3f s, altitude %.1f m, range %.1f m\n",
+                   end_text(s.end_reason, end_located(s)), s.end_time, s.end_altitude, s.end_range);
     text += "  peak riser tension     " + peak_text(s.tension, "%.1f", "N") + "\n";
     text += "  forebody    axial g    " + peak_text(s.axial_load, "%+.3f", "g") + ";  normal g " +
             peak_text(s.normal_load, "%+.3f", "g") + "\n";
