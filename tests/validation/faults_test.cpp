@@ -170,7 +170,9 @@ TEST_P(NonFinite, LargeStepStopsTheRunWithTheLastFiniteState) {
     EXPECT_EQ(r.end_reason, EndReason::numerical_failure);
     EXPECT_EQ(r.final_block, -1);
     ASSERT_EQ(count_fatal(r), 1);
-    const auto found = with_code(r, "non-finite");
+    // It overflows, or first leaves the physical bounds (run/run_limits.hpp).
+    auto found = with_code(r, "non-finite");
+    for (const Diagnostic* b : with_code(r, "state-out-of-bounds")) found.push_back(b);
     ASSERT_EQ(found.size(), 1u);
     const Diagnostic& d = *found[0];
     EXPECT_EQ(d.severity, Diagnostic::Severity::fatal);
@@ -184,7 +186,8 @@ TEST_P(NonFinite, LargeStepStopsTheRunWithTheLastFiniteState) {
     ASSERT_TRUE(t);
     EXPECT_NEAR(*t, d.time, 1e-5);
     EXPECT_TRUE(d.message.find(" is not finite") != std::string::npos ||
-                d.message.find("the state is no longer finite") != std::string::npos)
+                d.message.find("the state is no longer finite") != std::string::npos ||
+                d.message.find(" is beyond the physical bounds") != std::string::npos)
         << d.message;
     EXPECT_NE(d.message.find("last finite state, at T = "), std::string::npos) << d.message;
     for (const char* name : {"X=", " Z=", " THE=", " XD=", " ZD=", " THED=", " XP=", " ZP=",
@@ -233,8 +236,9 @@ TEST_P(NonFinite, LargeStepIsStoppedAsUnstableFirst) {
         << bound[0]->message;
 }
 
-// Rk4Stability::warn: the same "rk4-unstable" once, as a warning, and the
-// run goes on (to overflow or below HHH).
+// Rk4Stability::warn: the same "rk4-unstable" once, as a warning marked
+// unreliable, and the run goes on (to the state bounds, overflow or below
+// HHH).
 TEST_P(NonFinite, LargeStepUnderWarnGoesOnAfterTheWarning) {
     const Case c = sample_case("sample_dt_0.5.deck");
     const Model m = build_model(c, ModelOptions::for_set(GetParam()));
@@ -243,10 +247,11 @@ TEST_P(NonFinite, LargeStepUnderWarnGoesOnAfterTheWarning) {
     const auto found = with_code(r, "rk4-unstable");
     ASSERT_EQ(found.size(), 1u);
     EXPECT_EQ(found[0]->severity, Diagnostic::Severity::warning);
+    EXPECT_TRUE(found[0]->unreliable);
     EXPECT_GT(r.steps, 1);
     for (const auto& d : r.diagnostics) {
         if (d.severity == Diagnostic::Severity::fatal) {
-            EXPECT_EQ(d.code, "non-finite");
+            EXPECT_TRUE(d.code == "non-finite" || d.code == "state-out-of-bounds") << d.code;
         }
     }
 }

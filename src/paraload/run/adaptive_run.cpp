@@ -24,6 +24,7 @@
 #include "paraload/run/print_schedule.hpp"
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
+#include "paraload/run/run_limits.hpp"
 
 namespace paraload::run_internal {
 namespace {
@@ -154,6 +155,11 @@ class AdaptiveRun {
     }
     void restart();
     double next_stop() const;
+    long evaluations_so_far() const {
+        const IntegratorStats& st = result_.stats;
+        return st.step_evaluations + st.event_evaluations + st.peak_evaluations +
+               st.print_evaluations + st.jacobian_evaluations;
+    }
     void finish(EndReason why);
     void fail(double t, const char* code, const std::string& what);
 
@@ -587,7 +593,20 @@ void AdaptiveRun<Stepper>::run() {
 
     const double tol = set_.event_time_tolerance;
     StateVector x1{}, d1{};
+    const long budget = evaluation_budget(set_);
     while (!ended_) {
+        if (stop_requested(set_)) {
+            result_.end_reason = EndReason::interrupted;
+            result_.diagnostics.push_back({Diagnostic::Severity::warning, t_,
+                                           static_cast<int>(result_.blocks.size()), "interrupted",
+                                           "the run was stopped by request at T = " + fmt(t_) +
+                                               " s; what was computed up to there is kept"});
+            break;
+        }
+        if (evaluations_so_far() >= budget) {
+            fail(t_, "evaluation-budget", budget_message(budget));
+            break;
+        }
         if (st.accepted_steps + st.rejected_steps >= set_.max_steps) {
             fail(t_, "too-many-steps",
                  "more than " + std::to_string(set_.max_steps) + " steps; tolerances too tight?");
@@ -664,6 +683,10 @@ void AdaptiveRun<Stepper>::run() {
         if (tether_event && end_at_near_side(d)) continue;
         const Evaluation e0 = e_;
         accept(t1, x1, e1, d1);
+        if (const std::string bound = out_of_bounds(unpack(x_), e_); !bound.empty()) {
+            fail(t_, "state-out-of-bounds", out_of_bounds_message(bound));
+            break;
+        }
         const Found what = d.what != Found::none ? d.what : on_target ? reached.what : Found::none;
         if (what == Found::riser || what == Found::bridle) {
             if (d.what != Found::none) {

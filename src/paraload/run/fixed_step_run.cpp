@@ -22,6 +22,7 @@
 #include "paraload/run/print_schedule.hpp"
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
+#include "paraload/run/run_limits.hpp"
 
 namespace paraload::run_internal {
 namespace {
@@ -185,6 +186,8 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     bool was_slack = false;
     BridleConfiguration was_configuration = BridleConfiguration::both_legs;
     ReactionControlState was_rcs{};
+    std::string bound;
+    const long budget = evaluation_budget(settings);
 
     // Every evaluation is checked; those at an accepted state (the first of
     // each step, and the final block) also feed the peaks and the observer,
@@ -222,6 +225,10 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
             faulted = true;
             fault_code = "non-finite";
             fault = std::string(q) + " is not finite";
+        } else if (at_accepted_state && !(bound = out_of_bounds(st, ev)).empty()) {
+            faulted = true;
+            fault_code = "state-out-of-bounds";
+            fault = out_of_bounds_message(bound);
         } else if (at_accepted_state && !final_block && stability != Rk4Stability::off) {
             const RiserMode mode = riser_mode(m, ev);
             if (monitor.add(mode, !riser_slack(ev), dt)) {
@@ -233,11 +240,12 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                     fault = what;
                 } else if (!instability_warned) {
                     instability_warned = true;
-                    result.diagnostics.push_back(
-                        {Diagnostic::Severity::warning, ts, static_cast<int>(result.blocks.size()),
-                         "rk4-unstable",
-                         "at T = " + fmt(ts) + " s: " + what +
-                             "; the results from here on are not reliable"});
+                    result.diagnostics.push_back({Diagnostic::Severity::warning, ts,
+                                                  static_cast<int>(result.blocks.size()),
+                                                  "rk4-unstable",
+                                                  "at T = " + fmt(ts) + " s: " + what +
+                                                      "; the results from here on are not reliable",
+                                                  true});
                 }
             }
         }
@@ -252,6 +260,14 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     };
 
     for (;;) {
+        if (stop_requested(settings)) {
+            result.end_reason = EndReason::interrupted;
+            result.diagnostics.push_back({Diagnostic::Severity::warning, t,
+                                          static_cast<int>(result.blocks.size()), "interrupted",
+                                          "the run was stopped by request at T = " + fmt(t) +
+                                              " s; what was computed up to there is kept"});
+            break;
+        }
         const bool ending = s.forebody.z < rc.end_altitude || t > rc.end_time;
         seq.begin_step(t, s);
         bool print = first;
@@ -292,6 +308,12 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
             faulted = true;
             fault_code = "non-finite";
             fault = "the state is no longer finite";
+            fault_time = t;
+        }
+        if (!faulted && seq.evaluations() >= budget) {
+            faulted = true;
+            fault_code = "evaluation-budget";
+            fault = budget_message(budget);
             fault_time = t;
         }
         if (faulted) break;
