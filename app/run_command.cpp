@@ -124,6 +124,23 @@ void print_stats(std::ostream& out, int run, const RunResult& r) {
             << e.description << (e.located ? "" : " (to one step)") << '\n';
 }
 
+// One run with its recorders: the summary and the progress always; the CSV
+// streamed into its file as the rows are made; every printed block kept
+// only when the listing or the plots need them (otherwise the run's memory
+// does not grow with its length).
+RunResult run_recorded(const Model& model, int run_number, const IntegratorSettings& integrator,
+                       SummaryRecorder& summary, Progress& progress, std::ostream* csv,
+                       bool keep_blocks) {
+    const StepObserver observer = progress.observer();
+    std::optional<CsvRecorder> csv_rows;
+    RunOutputs outputs;
+    outputs.observer = &observer;
+    outputs.recorders.push_back(&summary);
+    if (csv) outputs.recorders.push_back(&csv_rows.emplace(model, *csv, run_number));
+    outputs.keep_blocks = keep_blocks;
+    return run_case(model, run_number, integrator, outputs);
+}
+
 std::string pick(const std::string& from_command_line, const std::string& from_case) {
     return from_command_line.empty() ? from_case : from_command_line;
 }
@@ -164,16 +181,15 @@ int run_command(const RunArgs& a) {
         equations.emplace_back(equation_set_name(model.options.equations));
         SummaryRecorder recorder(model);
         progress.begin_run(run_number, model.input.run.end_time);
-        const StepObserver observer = combine_observers({recorder.observer(), progress.observer()});
         const auto start = std::chrono::steady_clock::now();
-        const RunResult result = run_case(model, run_number, integrator, &observer);
+        const RunResult result = run_recorded(model, run_number, integrator, recorder, progress,
+                                              csv ? &csv->stream() : nullptr, /*keep_blocks=*/true);
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress.finish();
         summaries.push_back(recorder.finish(result, wall));
 
         write_listing(list_out, model.input, result);
-        if (csv) write_csv_rows(csv->stream(), result);
         if (!a.quiet) print_summary(std::cerr, summaries.back());
         if (a.stats) print_stats(std::cerr, run_number, result);
         for (const Diagnostic& d : result.diagnostics) {

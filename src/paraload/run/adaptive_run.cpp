@@ -19,9 +19,8 @@
 #include "paraload/integrate/event_location.hpp"
 #include "paraload/integrate/ros34pw2_stepper.hpp"
 #include "paraload/integrate/state_vector.hpp"
-#include "paraload/run/print_record_builder.hpp"
-#include "paraload/run/print_record_storage.hpp"
 #include "paraload/run/print_schedule.hpp"
+#include "paraload/run/row_sink.hpp"
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
 #include "paraload/run/run_limits.hpp"
@@ -35,12 +34,12 @@ namespace {
 template <typename Stepper>
 class AdaptiveRun {
   public:
-    AdaptiveRun(const Model& m, const IntegratorSettings& s, const StepObserver* observer,
+    AdaptiveRun(const Model& m, const IntegratorSettings& s, const RunOutputs& outputs,
                 RunResult& result)
         : m_(m),
           set_(s),
-          observer_(observer),
           result_(result),
+          sink_(m, result, outputs),
           diag_(result, m),
           rc_(m.input.run),
           rcs_params_(m.input.reaction_control),
@@ -48,8 +47,6 @@ class AdaptiveRun {
           prints_(m.input.run),
           stops_(known_stops(m)) {
         rcs_active_ = m.options.reaction_control && rcs_params_.max_torque != 0.;
-        result_.blocks.reserve(expected_blocks(m.input.run));
-        storage_.ahead_of(result_.blocks);
     }
 
     void run();
@@ -62,10 +59,9 @@ class AdaptiveRun {
             return Stepper(s.rtol, s.atol);
     }
 
-    // A printed row, its storage made resident ahead (print_record_storage.hpp).
-    void add_block(double t, const StateVector& x, const Evaluation& e) {
-        result_.blocks.push_back(build_print_record(m_, t, unpack(x), e));
-        storage_.ahead_of(result_.blocks);
+    // A printed row, to the recorders (and the kept blocks).
+    void add_block(double t, const StateVector& x, const Evaluation& e, bool final = false) {
+        sink_.row(t, unpack(x), e, final);
     }
 
     // One evaluation of the right-hand side with the current phase.
@@ -165,10 +161,9 @@ class AdaptiveRun {
 
     const Model& m_;
     const IntegratorSettings& set_;
-    const StepObserver* observer_;
     RunResult& result_;
+    RowSink sink_;
     RunDiagnostics diag_;
-    StoragePopulator storage_;
     const RunControl& rc_;
     const ReactionControl& rcs_params_;
     Stepper stepper_;
@@ -322,7 +317,7 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
 template <typename Stepper>
 void AdaptiveRun<Stepper>::observe_state() {
     update_peak(t_, e_.tether.tension);
-    if (observer_ && observer_->on_step) observer_->on_step(t_, unpack(x_), e_);
+    sink_.step(t_, unpack(x_), e_);
 }
 
 // Rows due at the current time (within the schedule's rounding), from the
@@ -479,8 +474,7 @@ void AdaptiveRun<Stepper>::finish(EndReason why) {
     else
         result_.events.push_back(
             {t_, EventKind::end_time, "T = TTT = " + fmt(rc_.end_time) + " s", true});
-    result_.final_block = static_cast<int>(result_.blocks.size());
-    add_block(t_, x_, e_);
+    add_block(t_, x_, e_, true);
     ended_ = true;
 }
 
@@ -597,8 +591,8 @@ void AdaptiveRun<Stepper>::run() {
     while (!ended_) {
         if (stop_requested(set_)) {
             result_.end_reason = EndReason::interrupted;
-            result_.diagnostics.push_back({Diagnostic::Severity::warning, t_,
-                                           static_cast<int>(result_.blocks.size()), "interrupted",
+            result_.diagnostics.push_back({Diagnostic::Severity::warning, t_, result_.rows,
+                                           "interrupted",
                                            "the run was stopped by request at T = " + fmt(t_) +
                                                " s; what was computed up to there is kept"});
             break;
@@ -730,13 +724,13 @@ void AdaptiveRun<Stepper>::run() {
 
 }  // namespace
 
-void run_adaptive(const Model& m, const IntegratorSettings& settings, const StepObserver* observer,
+void run_adaptive(const Model& m, const IntegratorSettings& settings, const RunOutputs& outputs,
                   RunResult& result) {
     if (settings.method == IntegrationMethod::ros34pw2) {
-        AdaptiveRun<Ros34pw2Stepper> run(m, settings, observer, result);
+        AdaptiveRun<Ros34pw2Stepper> run(m, settings, outputs, result);
         run.run();
     } else {
-        AdaptiveRun<Dopri5Stepper> run(m, settings, observer, result);
+        AdaptiveRun<Dopri5Stepper> run(m, settings, outputs, result);
         run.run();
     }
 }

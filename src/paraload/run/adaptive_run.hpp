@@ -6,12 +6,13 @@
 // the integration restarted there (run/run_control.hpp, docs/numerics.md).
 #pragma once
 
+#include "paraload/run/recorder.hpp"
 #include "paraload/run/run_control.hpp"
 
 namespace paraload::run_internal {
 
 // Fills `result` (its run_number set by the caller).
-void run_adaptive(const Model& m, const IntegratorSettings& settings, const StepObserver* observer,
+void run_adaptive(const Model& m, const IntegratorSettings& settings, const RunOutputs& outputs,
                   RunResult& result);
 
 }  // namespace paraload::run_internal

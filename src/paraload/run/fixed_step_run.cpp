@@ -17,9 +17,8 @@
 #include "paraload/integrate/legacy_rk4_1973.hpp"
 #include "paraload/integrate/rk4_stability.hpp"
 #include "paraload/integrate/state_vector.hpp"
-#include "paraload/run/print_record_builder.hpp"
-#include "paraload/run/print_record_storage.hpp"
 #include "paraload/run/print_schedule.hpp"
+#include "paraload/run/row_sink.hpp"
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
 #include "paraload/run/run_limits.hpp"
@@ -126,12 +125,10 @@ std::string rk4_unstable_message(const RiserMode& mode, double dt, double amplif
 }  // namespace
 
 RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSettings& settings,
-                         const StepObserver* observer) {
+                         const RunOutputs& outputs) {
     RunResult result;
     result.run_number = run_number;
-    result.blocks.reserve(expected_blocks(m.input.run));
-    StoragePopulator storage;
-    storage.ahead_of(result.blocks);
+    RowSink sink(m, result, outputs);
     result.geometry = initial_geometry_report(m);
     RunDiagnostics diag(result, m);
     Sequence seq(m);
@@ -198,7 +195,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                 result.peak_tension = ev.tether.tension;
                 result.peak_tension_time = ts;
             }
-            if (observer && observer->on_step) observer->on_step(ts, st, ev);
+            sink.step(ts, st, ev);
             // Events at step resolution: what this state shows that the last did not.
             const bool slack = riser_slack(ev);
             const ReactionControlState& rcs = seq.reaction_control();
@@ -240,8 +237,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                     fault = what;
                 } else if (!instability_warned) {
                     instability_warned = true;
-                    result.diagnostics.push_back({Diagnostic::Severity::warning, ts,
-                                                  static_cast<int>(result.blocks.size()),
+                    result.diagnostics.push_back({Diagnostic::Severity::warning, ts, result.rows,
                                                   "rk4-unstable",
                                                   "at T = " + fmt(ts) + " s: " + what +
                                                       "; the results from here on are not reliable",
@@ -255,15 +251,14 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     auto observe = [&](double ts, bool final) {
         seq.observe(ts, s, e);
         check(ts, s, e, final);
-        result.blocks.push_back(build_print_record(m, ts, s, e));
-        storage.ahead_of(result.blocks);
+        sink.row(ts, s, e, final);
     };
 
     for (;;) {
         if (stop_requested(settings)) {
             result.end_reason = EndReason::interrupted;
-            result.diagnostics.push_back({Diagnostic::Severity::warning, t,
-                                          static_cast<int>(result.blocks.size()), "interrupted",
+            result.diagnostics.push_back({Diagnostic::Severity::warning, t, result.rows,
+                                          "interrupted",
                                           "the run was stopped by request at T = " + fmt(t) +
                                               " s; what was computed up to there is kept"});
             break;
@@ -281,7 +276,6 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
         if (ending) {
             result.end_reason =
                 s.forebody.z < rc.end_altitude ? EndReason::end_altitude : EndReason::end_time;
-            result.final_block = static_cast<int>(result.blocks.size());
             final_block = true;
             observe(t, true);
             if (result.end_reason == EndReason::end_altitude)

@@ -6,11 +6,12 @@
 // and the riser's RK4 stability check (run/run_control.hpp has the details).
 #pragma once
 
+#include "paraload/run/recorder.hpp"
 #include "paraload/run/run_control.hpp"
 
 namespace paraload::run_internal {
 
 RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSettings& settings,
-                         const StepObserver* observer);
+                         const RunOutputs& outputs);
 
 }  // namespace paraload::run_internal

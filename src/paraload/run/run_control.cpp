@@ -15,19 +15,26 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer)
 
 RunResult run_case(const Model& m, int run_number, const IntegratorSettings& settings,
                    const StepObserver* observer) {
+    RunOutputs outputs;
+    outputs.observer = observer;
+    return run_case(m, run_number, settings, outputs);
+}
+
+RunResult run_case(const Model& m, int run_number, const IntegratorSettings& settings,
+                   const RunOutputs& outputs) {
     if (auto problem = integrator_problem(settings, m.options))
         throw std::invalid_argument(*problem);
     const auto start = std::chrono::steady_clock::now();
     RunResult result;
     if (settings.method == IntegrationMethod::rk4) {
-        result = run_internal::run_fixed_step(m, run_number, settings, observer);
+        result = run_internal::run_fixed_step(m, run_number, settings, outputs);
     } else {
         result.run_number = run_number;
-        result.blocks.reserve(run_internal::expected_blocks(m.input.run));
-        run_internal::run_adaptive(m, settings, observer, result);
+        run_internal::run_adaptive(m, settings, outputs, result);
     }
     result.stats.wall_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (Recorder* rec : outputs.recorders) rec->end(result);
     return result;
 }
 

@@ -33,6 +33,7 @@
 
 #include "paraload/dynamics/equations_of_motion.hpp"
 #include "paraload/integrate/integrator_settings.hpp"
+#include "paraload/run/recorder.hpp"
 #include "paraload/run/run_result.hpp"
 
 namespace paraload {
@@ -57,5 +58,12 @@ RunResult run_case(const Model& m, int run_number, const StepObserver* observer 
 // riser or bridle event.
 RunResult run_case(const Model& m, int run_number, const IntegratorSettings& settings,
                    const StepObserver* observer = nullptr);
+
+// With the recorders the caller chose (run/recorder.hpp): the observer and
+// each recorder see every accepted state, the recorders every printed row
+// and, at the end, the result; RunResult::blocks holds the printed rows
+// only when outputs.keep_blocks.
+RunResult run_case(const Model& m, int run_number, const IntegratorSettings& settings,
+                   const RunOutputs& outputs);
 
 }  // namespace paraload

@@ -126,8 +126,7 @@ void RunDiagnostics::check(double t, const Evaluation& e) {
 }
 
 void RunDiagnostics::fatal(double t, const char* code, const std::string& message) {
-    fatal_ = Diagnostic{Diagnostic::Severity::fatal, t, static_cast<int>(result_.blocks.size()),
-                        code, message};
+    fatal_ = Diagnostic{Diagnostic::Severity::fatal, t, result_.rows, code, message};
 }
 
 void RunDiagnostics::finish() {

@@ -41,8 +41,7 @@ class RunDiagnostics {
   private:
     static constexpr long kDetailed = 20;
     void add(Diagnostic::Severity s, double t, const char* code, std::string message) {
-        result_.diagnostics.push_back(
-            {s, t, static_cast<int>(result_.blocks.size()), code, std::move(message)});
+        result_.diagnostics.push_back({s, t, result_.rows, code, std::move(message)});
     }
     RunResult& result_;
     const Model& model_;

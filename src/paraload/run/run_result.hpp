@@ -39,6 +39,10 @@ struct RunResult {
     // CONSTRAINT" (the listing prints one more block after the message);
     // -1 when the run stopped on a numerical failure.
     int final_block = -1;
+    // Printed rows made (blocks.size() when RunOutputs::keep_blocks), and the
+    // final row's T, Z and X (final_block >= 0 only).
+    int rows = 0;
+    double final_time = 0, final_altitude = 0, final_range = 0;
     EndReason end_reason = EndReason::end_time;
     std::vector<Diagnostic> diagnostics;
     long steps = 0;

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <utility>
 
-#include "paraload/run/print_record_builder.hpp"
+#include "paraload/math/constants.hpp"
 
 namespace paraload {
 namespace {
@@ -61,16 +61,25 @@ SummaryRecorder::SummaryRecorder(const Model& model) : model_(model) {
 void SummaryRecorder::on_step(double t, const State& s, const Evaluation& e) {
     ++observed_;
     last_time_ = t;
-    const PrintRecord r = build_print_record(model_, t, s, e);
-    update(partial_.tension, r.riser_tension, t);
-    update(partial_.axial_load, r.axial_load_g, t);
-    update(partial_.normal_load, r.normal_load_g, t);
-    update(partial_.decel_axial_load, r.decel_axial_load_g, t);
-    update(partial_.decel_normal_load, r.decel_normal_load_g, t);
-    update(partial_.dynamic_pressure, r.dynamic_pressure, t);
-    update(partial_.decel_dynamic_pressure, r.decel_dynamic_pressure, t);
-    update(partial_.alpha, r.angle_of_attack_deg, t);
-    update(partial_.decel_alpha, r.decel_angle_of_attack_deg, t);
+    // The listing's quantities in SI, as build_print_record() forms them (the
+    // load factors in earth g's of GR); the angles of attack are converted to
+    // degrees once, at the peak, in finish().
+    const Acceleration& a = e.acceleration;
+    const Attitudes& att = e.attitudes;
+    const double g = kSeaLevelGravity;
+    update(partial_.tension, e.tether.tension, t);
+    update(partial_.axial_load, (a.forebody.x * att.cos_pitch + a.forebody.z * att.sin_pitch) / g,
+           t);
+    update(partial_.normal_load, (a.forebody.z * att.cos_pitch - a.forebody.x * att.sin_pitch) / g,
+           t);
+    update(partial_.decel_axial_load,
+           (a.decelerator.x * att.cos_decel_pitch + a.decelerator.z * att.sin_decel_pitch) / g, t);
+    update(partial_.decel_normal_load,
+           (a.decelerator.z * att.cos_decel_pitch - a.decelerator.x * att.sin_decel_pitch) / g, t);
+    update(partial_.dynamic_pressure, e.forebody.dynamic_pressure, t);
+    update(partial_.decel_dynamic_pressure, e.decelerator.dynamic_pressure, t);
+    update(partial_.alpha, e.forebody.alpha, t);
+    update(partial_.decel_alpha, e.decelerator.alpha, t);
     if (!e.tether.converged) ++partial_.not_converged_observed;
 
     if (std::isfinite(s.forebody.z) && std::isfinite(s.forebody.x)) {
@@ -111,6 +120,11 @@ StepObserver SummaryRecorder::observer() {
 RunSummary SummaryRecorder::finish(const RunResult& result, double wall_time_s) const {
     RunSummary out = partial_;
     out.run_number = result.run_number;
+    const double deg = model_.k.degrees_per_radian;
+    for (Peak* p : {&out.alpha, &out.decel_alpha}) {
+        p->value *= deg;
+        p->magnitude = std::abs(p->value);
+    }
     if (bridle_open_) {
         out.bridle_slack.back().end = last_time_;
         out.bridle_slack.back().open_at_end = true;
@@ -144,13 +158,10 @@ RunSummary SummaryRecorder::finish(const RunResult& result, double wall_time_s) 
                            true};
     }
     out.end_reason = result.end_reason;
-    const bool have_final =
-        result.final_block >= 0 && result.final_block < static_cast<int>(result.blocks.size());
-    if (have_final) {
-        const PrintRecord& b = result.blocks[static_cast<std::size_t>(result.final_block)];
-        out.end_time = b.time;
-        out.end_altitude = b.altitude;
-        out.end_range = b.range;
+    if (result.final_block >= 0) {
+        out.end_time = result.final_time;
+        out.end_altitude = result.final_altitude;
+        out.end_range = result.final_range;
     } else if (have_last_finite_) {
         out.end_time = last_finite_time_;
         out.end_altitude = last_finite_altitude_;

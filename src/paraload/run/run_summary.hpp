@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "paraload/dynamics/model.hpp"
+#include "paraload/run/recorder.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_result.hpp"
 
@@ -106,13 +107,16 @@ struct RunSummary {
     std::vector<Event> events;  // RunResult::events, in time order
 };
 
-class SummaryRecorder {
+class SummaryRecorder : public Recorder {
   public:
     // `model` must outlive the recorder.
     explicit SummaryRecorder(const Model& model);
 
-    // Feeds one accepted state; what the observer calls.
+    // Feeds one accepted state; what the observer calls. SI only, nothing
+    // allocated: the recorder's memory is constant whatever the run's length
+    // (the slack intervals aside, one entry per interval).
     void on_step(double t, const State& s, const Evaluation& e);
+    void step(double t, const State& s, const Evaluation& e) override { on_step(t, s, e); }
 
     // An observer bound to this recorder (which must outlive it).
     StepObserver observer();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "paraload/run/print_record_builder.hpp"
+
 namespace paraload {
 namespace {
 
@@ -37,6 +39,19 @@ void write_csv_header(std::ostream& out) {
     out << line;
 }
 
+namespace {
+
+void append_row(std::string& line, const std::string& run, const PrintRecord& block) {
+    line = run;
+    for (const PrintColumn& column : kPrintColumnTable) {
+        line += ',';
+        append_value(line, block.*column.field);
+    }
+    line += '\n';
+}
+
+}  // namespace
+
 void write_csv_rows(std::ostream& out, const RunResult& result) {
     const std::string run = std::to_string(result.run_number);
     std::string line;
@@ -47,14 +62,21 @@ void write_csv_rows(std::ostream& out, const RunResult& result) {
         if (i > 0 && static_cast<int>(i) == result.final_block &&
             same_row(block, result.blocks[i - 1]))
             continue;
-        line = run;
-        for (const PrintColumn& column : kPrintColumnTable) {
-            line += ',';
-            append_value(line, block.*column.field);
-        }
-        line += '\n';
+        append_row(line, run, block);
         out << line;
     }
+}
+
+CsvRecorder::CsvRecorder(const Model& model, std::ostream& out, int run_number)
+    : model_(model), out_(out), run_(std::to_string(run_number)) {}
+
+void CsvRecorder::row(double t, const State& s, const Evaluation& e, bool final) {
+    const PrintRecord block = build_print_record(model_, t, s, e);
+    if (final && have_last_ && same_row(block, last_)) return;
+    append_row(line_, run_, block);
+    out_ << line_;
+    last_ = block;
+    have_last_ = true;
 }
 
 }  // namespace paraload

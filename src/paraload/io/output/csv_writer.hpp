@@ -9,7 +9,10 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 
+#include "paraload/dynamics/model.hpp"
+#include "paraload/run/recorder.hpp"
 #include "paraload/run/run_result.hpp"
 
 namespace paraload {
@@ -23,5 +26,23 @@ bool same_row(const PrintRecord& a, const PrintRecord& b);
 // unless it repeats the row before it exactly (an adaptive run that ends
 // at T = TTT on the print schedule); the first column is result.run_number.
 void write_csv_rows(std::ostream& out, const RunResult& result);
+
+// The same rows streamed as the run makes them (a Recorder: run_case with
+// RunOutputs), each written to `out` whole as it comes, the numbers the
+// same to the last bit; the final block skipped when it repeats the row
+// before it. `model` and `out` must outlive the recorder.
+class CsvRecorder : public Recorder {
+  public:
+    CsvRecorder(const Model& model, std::ostream& out, int run_number);
+    void row(double t, const State& s, const Evaluation& e, bool final) override;
+
+  private:
+    const Model& model_;
+    std::ostream& out_;
+    std::string run_;
+    std::string line_;
+    PrintRecord last_{};
+    bool have_last_ = false;
+};
 
 }  // namespace paraload

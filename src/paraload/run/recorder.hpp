@@ -1,0 +1,50 @@
+// What a run emits, and who records it: the caller chooses the recorders
+// (the summary only, a time series, the CSV streaming to a file, ...) and
+// whether the run keeps every printed block in RunResult::blocks (for the
+// listing and the plots, which lay the whole run out at the end).
+//
+//   SummaryRecorder summary(model);                // io-free, constant memory
+//   CsvRecorder csv(model, out);                   // io/output/csv_writer.hpp
+//   RunOutputs outputs;
+//   outputs.recorders = {&summary, &csv};
+//   outputs.keep_blocks = false;                   // no PrintRecord kept
+//   const RunResult r = run_case(model, 1, settings, outputs);
+//
+// A recorder sees SI quantities (the State and the Evaluation the run made
+// there) and converts what it writes itself; nothing is built for a
+// recorder that ignores a call.
+#pragma once
+
+#include <vector>
+
+#include "paraload/dynamics/equations_of_motion.hpp"
+#include "paraload/integrate/events.hpp"
+
+namespace paraload {
+
+struct RunResult;
+struct StepObserver;
+
+class Recorder {
+  public:
+    virtual ~Recorder() = default;
+    // Each accepted state: the start of every step, the states on both
+    // sides of a located event, the end of the run.
+    virtual void step(double /*t*/, const State&, const Evaluation&) {}
+    // Each printed row (the print schedule's times; `final`: the block after
+    // RUN ENDED BY CONSTRAINT).
+    virtual void row(double /*t*/, const State&, const Evaluation&, bool /*final*/) {}
+    // The run is over: its events, diagnostics, end and statistics.
+    virtual void end(const RunResult&) {}
+};
+
+struct RunOutputs {
+    const StepObserver* observer = nullptr;  // sees every accepted state, like step()
+    std::vector<Recorder*> recorders;
+    // Keep every printed row as a PrintRecord in RunResult::blocks (in
+    // degrees, 84 columns). Off: no PrintRecord is made for the result, and
+    // a run's memory does not grow with its length.
+    bool keep_blocks = true;
+};
+
+}  // namespace paraload

@@ -1,0 +1,56 @@
+// Where both drivers send what they make (run/recorder.hpp): each accepted
+// state to the observer and the recorders, each printed row to the
+// recorders and, when the caller keeps them, to RunResult::blocks.
+#pragma once
+
+#include "paraload/dynamics/model.hpp"
+#include "paraload/run/print_record_builder.hpp"
+#include "paraload/run/print_record_storage.hpp"
+#include "paraload/run/print_schedule.hpp"
+#include "paraload/run/recorder.hpp"
+#include "paraload/run/run_control.hpp"
+#include "paraload/run/run_result.hpp"
+
+namespace paraload::run_internal {
+
+class RowSink {
+  public:
+    RowSink(const Model& m, RunResult& r, const RunOutputs& o) : m_(m), r_(r), o_(o) {
+        if (o_.keep_blocks) {
+            r_.blocks.reserve(expected_blocks(m.input.run));
+            storage_.ahead_of(r_.blocks);
+        }
+    }
+
+    void step(double t, const State& s, const Evaluation& e) {
+        if (o_.observer && o_.observer->on_step) o_.observer->on_step(t, s, e);
+        for (Recorder* rec : o_.recorders) rec->step(t, s, e);
+    }
+
+    void row(double t, const State& s, const Evaluation& e, bool final) {
+        if (final) {
+            r_.final_block = r_.rows;
+            r_.final_time = t;
+            r_.final_altitude = s.forebody.z;
+            r_.final_range = s.forebody.x;
+        }
+        ++r_.rows;
+        if (o_.keep_blocks) {
+            r_.blocks.push_back(build_print_record(m_, t, s, e));
+            storage_.ahead_of(r_.blocks);
+        }
+        for (Recorder* rec : o_.recorders) rec->row(t, s, e, final);
+    }
+
+    void end() {
+        for (Recorder* rec : o_.recorders) rec->end(r_);
+    }
+
+  private:
+    const Model& m_;
+    RunResult& r_;
+    const RunOutputs& o_;
+    StoragePopulator storage_;
+};
+
+}  // namespace paraload::run_internal
