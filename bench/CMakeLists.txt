@@ -45,3 +45,9 @@ add_executable(rosenbrock_bench rosenbrock_bench.cpp)
 target_link_libraries(rosenbrock_bench PRIVATE paraload_core benchmark::benchmark)
 target_compile_definitions(rosenbrock_bench PRIVATE
   PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
+
+# A full descent with the summary alone against its bare evaluations.
+add_executable(summary_only_bench summary_only_bench.cpp)
+target_link_libraries(summary_only_bench PRIVATE paraload_core benchmark::benchmark)
+target_compile_definitions(summary_only_bench PRIVATE
+  PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
