@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -23,20 +24,45 @@ struct FakeClock {
     }
 };
 
-TEST(Progress, SilentWhenNotATerminal) {
+// Not a terminal: a whole line every 5 s of wall time (a long run shows it
+// is alive in a log), nothing rewritten or cleared, nothing for a short run.
+TEST(Progress, WholeLinesEveryFiveSecondsWhenNotATerminal) {
     std::ostringstream out;
     FakeClock clock;
     {
         Progress p(
             out, [] { return false; }, {}, clock.clock());
         p.begin_run(1, 14.0);
-        for (int i = 0; i < 100; ++i) {
+        for (int i = 0; i < 9; ++i) {
+            clock.now += 0.5;
+            p.update(0.1 * i);
+        }
+        EXPECT_EQ(out.str(), "") << "before 5 s";
+        for (int i = 9; i < 100; ++i) {
             clock.now += 0.5;
             p.update(0.1 * i);
         }
         EXPECT_FALSE(p.active());
         EXPECT_FALSE(p.shown());
         p.finish();
+    }
+    const std::string text = out.str();
+    EXPECT_EQ(text.find('\r'), std::string::npos);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 10);  // at 5, 10, ... 50 s
+    EXPECT_EQ(text.substr(0, text.find('\n')), "run 1: T = 0.9 / 14.0 s");
+}
+
+TEST(Progress, SilentWhenNotATerminalAndLogIntervalZero) {
+    std::ostringstream out;
+    FakeClock clock;
+    ProgressOptions o;
+    o.log_interval = 0;
+    Progress p(
+        out, [] { return false; }, o, clock.clock());
+    p.begin_run(1, 14.0);
+    for (int i = 0; i < 100; ++i) {
+        clock.now += 0.5;
+        p.update(0.1 * i);
     }
     EXPECT_EQ(out.str(), "");
 }

@@ -41,14 +41,19 @@ void Progress::begin_run(int run_number, double end_time) {
 }
 
 void Progress::update(double t) {
-    if (!active_) return;
+    if (!active_) {
+        if (!(options_.log_interval > 0.)) return;
+        const double now = clock_();
+        if (now - (logged_ ? last_draw_ : started_) < options_.log_interval) return;
+        out_ << text(t) << '\n' << std::flush;
+        logged_ = true;
+        last_draw_ = now;
+        return;
+    }
     const double now = clock_();
     if (now - started_ < options_.delay) return;
     if (shown_ && now - last_draw_ < options_.interval) return;
-    char buffer[96];
-    const int n =
-        std::snprintf(buffer, sizeof buffer, "run %d: T = %.1f / %.1f s", run_, t, end_time_);
-    std::string line(buffer, n > 0 ? static_cast<std::size_t>(n) : 0);
+    std::string line = text(t);
     const std::size_t width = line.size();
     // Blank out what is left of a longer previous line.
     if (width < width_) line.append(width_ - width, ' ');
@@ -56,6 +61,13 @@ void Progress::update(double t) {
     width_ = std::max(width_, width);
     shown_ = true;
     last_draw_ = now;
+}
+
+std::string Progress::text(double t) const {
+    char buffer[96];
+    const int n =
+        std::snprintf(buffer, sizeof buffer, "run %d: T = %.1f / %.1f s", run_, t, end_time_);
+    return std::string(buffer, n > 0 ? static_cast<std::size_t>(n) : 0);
 }
 
 void Progress::finish() {

@@ -1,7 +1,9 @@
 // Progress of a long run on a terminal: after about a second of wall time,
 // one line `run N: T = 12.3 / 14.0 s`, rewritten in place with '\r' and
-// cleared when the run finishes. Nothing at all when the stream is not a
-// terminal (a file, a pipe, a CI log), so redirected output stays clean.
+// cleared when the run finishes. When the stream is not a terminal (a file,
+// a pipe, a CI log) the same text as one whole line every five seconds of
+// wall time, so that a long run shows it is alive and short runs stay
+// silent.
 //
 //   Progress progress(std::cerr);  // checks isatty(fileno(stderr))
 //   progress.begin_run(run_number, model.input.run.end_time);
@@ -24,6 +26,9 @@ bool stderr_is_terminal();
 struct ProgressOptions {
     double delay = 1.0;     // [s] of wall time before the line first appears
     double interval = 0.1;  // [s] at least between two rewrites
+    // Not a terminal: one whole line (ending '\n') every log_interval [s] of
+    // wall time, the first after log_interval; 0: nothing at all.
+    double log_interval = 5.0;
 };
 
 class Progress {
@@ -56,6 +61,7 @@ class Progress {
     bool shown() const { return shown_; }    // a line is on the screen now
 
   private:
+    std::string text(double t) const;
     std::ostream& out_;
     bool active_;
     ProgressOptions options_;
@@ -65,6 +71,7 @@ class Progress {
     double started_ = 0;
     double last_draw_ = 0;
     bool shown_ = false;
+    bool logged_ = false;
     std::size_t width_ = 0;
 };
 
