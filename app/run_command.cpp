@@ -175,12 +175,6 @@ struct RunOutcome {
     std::optional<PlotData> plot;
 };
 
-// Thrown by the run's observer when a signal came and the driver went on
-// past its next step: the run stops here.
-struct RunInterrupted {
-    double time;
-};
-
 // The driver marks a warning that voids the results; RK4 past its
 // stability limit under --rk4-stability warn is one whatever the driver.
 bool is_unreliable(const Diagnostic& d) {
@@ -224,9 +218,25 @@ void print_stats(std::ostream& out, int run, const RunResult& r) {
             << e.description << (e.located ? "" : " (to one step)") << '\n';
 }
 
+// One run with its recorders: the summary and the progress always; the CSV
+// streamed into its file as the rows are made; every printed block kept
+// only when asked (the listing and the plots need them).
+RunResult run_recorded(const Model& model, int run_number, const IntegratorSettings& integrator,
+                       SummaryRecorder& summary, Progress& progress, std::ostream* csv,
+                       bool keep_blocks) {
+    const StepObserver observer = progress.observer();
+    std::optional<CsvRecorder> csv_rows;
+    RunOutputs outputs;
+    outputs.observer = &observer;
+    outputs.recorders.push_back(&summary);
+    if (csv) outputs.recorders.push_back(&csv_rows.emplace(model, *csv, run_number));
+    outputs.keep_blocks = keep_blocks;
+    return run_case(model, run_number, integrator, outputs);
+}
+
 // One run: the model, the run, its listing and CSV rows, its report on
-// standard error. Throws OutputError when an output cannot be written and
-// RunInterrupted when a signal stops it where the driver did not.
+// standard error. Throws OutputError when an output cannot be written; a
+// signal ends the run at the driver's next step (EndReason::interrupted).
 RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const RunPlan& plan,
                    OpenOutputs& out, Progress& progress, const RunArgs& a) {
     RunOutcome outcome;
@@ -236,17 +246,12 @@ RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const Run
     outcome.equations = std::string(equation_set_name(model.options.equations));
     SummaryRecorder recorder(model);
     progress.begin_run(run_number, model.input.run.end_time);
-    // The driver ends the run at its next step once stop_request is set;
-    // should it go on for more, the run stops here.
-    int states_after_stop = 0;
-    const StepObserver stop_check{[&](double t, const State&, const Evaluation&) {
-        if (stop_requested.load(std::memory_order_relaxed) && ++states_after_stop > 16)
-            throw RunInterrupted{t};
-    }};
-    const StepObserver observer =
-        combine_observers({recorder.observer(), progress.observer(), stop_check});
     const auto start = std::chrono::steady_clock::now();
-    const RunResult result = run_case(model, run_number, integrator, &observer);
+    // Every printed block is kept only when the listing or the plots need
+    // it; otherwise the run's memory does not grow with its length.
+    const bool keep_blocks = out.listing.has_value() || !plan.outputs.plots.empty();
+    const RunResult result = run_recorded(model, run_number, integrator, recorder, progress,
+                                          out.csv ? &out.csv->stream() : nullptr, keep_blocks);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.finish();
@@ -254,8 +259,8 @@ RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const Run
     outcome.end_time = outcome.summary.end_time;
     outcome.interrupted = result.end_reason == EndReason::interrupted;
 
-    if (out.listing) write_listing(out.listing->stream(), model.input, result, model.options.equations);
-    if (out.csv) write_csv_rows(out.csv->stream(), result);
+    if (out.listing)
+        write_listing(out.listing->stream(), model.input, result, model.options.equations);
     if (!a.quiet) print_summary(std::cerr, outcome.summary);
     if (a.stats) print_stats(std::cerr, run_number, result);
     report_warnings(std::cerr, job.name, run_number, result.diagnostics);
@@ -308,13 +313,6 @@ int run_command(const RunArgs& a) {
             }
             try {
                 outcomes.push_back(run_one(job, job.runs[i], number, plans[i], out, progress, a));
-            } catch (const RunInterrupted& stop) {
-                progress.finish();
-                interrupted = true;
-                interrupted_at = stop.time;
-                std::cerr << job.name << ": run " << number << " interrupted by "
-                          << stop_signal_name() << " at T = " << stop.time << " s\n";
-                break;
             } catch (const OutputError&) {
                 throw;
             } catch (const std::exception& e) {

@@ -17,11 +17,11 @@
 #include "paraload/integrate/legacy_rk4_1973.hpp"
 #include "paraload/integrate/rk4_stability.hpp"
 #include "paraload/integrate/state_vector.hpp"
-#include "paraload/run/print_record_builder.hpp"
-#include "paraload/run/print_record_storage.hpp"
 #include "paraload/run/print_schedule.hpp"
+#include "paraload/run/row_sink.hpp"
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
+#include "paraload/run/run_limits.hpp"
 
 namespace paraload::run_internal {
 namespace {
@@ -125,12 +125,10 @@ std::string rk4_unstable_message(const RiserMode& mode, double dt, double amplif
 }  // namespace
 
 RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSettings& settings,
-                         const StepObserver* observer) {
+                         const RunOutputs& outputs) {
     RunResult result;
     result.run_number = run_number;
-    result.blocks.reserve(expected_blocks(m.input.run));
-    StoragePopulator storage;
-    storage.ahead_of(result.blocks);
+    RowSink sink(m, result, outputs);
     result.geometry = initial_geometry_report(m);
     RunDiagnostics diag(result, m);
     Sequence seq(m);
@@ -185,6 +183,8 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     bool was_slack = false;
     BridleConfiguration was_configuration = BridleConfiguration::both_legs;
     ReactionControlState was_rcs{};
+    std::string bound;
+    const long budget = evaluation_budget(settings);
 
     // Every evaluation is checked; those at an accepted state (the first of
     // each step, and the final block) also feed the peaks and the observer,
@@ -195,7 +195,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                 result.peak_tension = ev.tether.tension;
                 result.peak_tension_time = ts;
             }
-            if (observer && observer->on_step) observer->on_step(ts, st, ev);
+            sink.step(ts, st, ev);
             // Events at step resolution: what this state shows that the last did not.
             const bool slack = riser_slack(ev);
             const ReactionControlState& rcs = seq.reaction_control();
@@ -222,6 +222,10 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
             faulted = true;
             fault_code = "non-finite";
             fault = std::string(q) + " is not finite";
+        } else if (at_accepted_state && !(bound = out_of_bounds(st, ev)).empty()) {
+            faulted = true;
+            fault_code = "state-out-of-bounds";
+            fault = out_of_bounds_message(bound);
         } else if (at_accepted_state && !final_block && stability != Rk4Stability::off) {
             const RiserMode mode = riser_mode(m, ev);
             if (monitor.add(mode, !riser_slack(ev), dt)) {
@@ -233,11 +237,11 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                     fault = what;
                 } else if (!instability_warned) {
                     instability_warned = true;
-                    result.diagnostics.push_back(
-                        {Diagnostic::Severity::warning, ts, static_cast<int>(result.blocks.size()),
-                         "rk4-unstable",
-                         "at T = " + fmt(ts) + " s: " + what +
-                             "; the results from here on are not reliable"});
+                    result.diagnostics.push_back({Diagnostic::Severity::warning, ts, result.rows,
+                                                  "rk4-unstable",
+                                                  "at T = " + fmt(ts) + " s: " + what +
+                                                      "; the results from here on are not reliable",
+                                                  true});
                 }
             }
         }
@@ -247,11 +251,18 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     auto observe = [&](double ts, bool final) {
         seq.observe(ts, s, e);
         check(ts, s, e, final);
-        result.blocks.push_back(build_print_record(m, ts, s, e));
-        storage.ahead_of(result.blocks);
+        sink.row(ts, s, e, final);
     };
 
     for (;;) {
+        if (stop_requested(settings)) {
+            result.end_reason = EndReason::interrupted;
+            result.diagnostics.push_back({Diagnostic::Severity::warning, t, result.rows,
+                                          "interrupted",
+                                          "the run was stopped by request at T = " + fmt(t) +
+                                              " s; what was computed up to there is kept"});
+            break;
+        }
         const bool ending = s.forebody.z < rc.end_altitude || t > rc.end_time;
         seq.begin_step(t, s);
         bool print = first;
@@ -265,7 +276,6 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
         if (ending) {
             result.end_reason =
                 s.forebody.z < rc.end_altitude ? EndReason::end_altitude : EndReason::end_time;
-            result.final_block = static_cast<int>(result.blocks.size());
             final_block = true;
             observe(t, true);
             if (result.end_reason == EndReason::end_altitude)
@@ -292,6 +302,12 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
             faulted = true;
             fault_code = "non-finite";
             fault = "the state is no longer finite";
+            fault_time = t;
+        }
+        if (!faulted && seq.evaluations() >= budget) {
+            faulted = true;
+            fault_code = "evaluation-budget";
+            fault = budget_message(budget);
             fault_time = t;
         }
         if (faulted) break;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "paraload/run/print_record_builder.hpp"
+
 namespace paraload {
 namespace {
 
@@ -35,6 +37,14 @@ std::string csv_column_heading(const PrintColumn& column) {
     return heading + ']';
 }
 
+bool same_row(const PrintRecord& a, const PrintRecord& b) {
+    for (const PrintColumn& column : kPrintColumnTable) {
+        const double x = a.*column.field, y = b.*column.field;
+        if (!(x == y) && !(std::isnan(x) && std::isnan(y))) return false;
+    }
+    return true;
+}
+
 void write_csv_header(std::ostream& out) {
     std::string line = "RUN";
     for (const PrintColumn& column : kPrintColumnTable) {
@@ -45,18 +55,44 @@ void write_csv_header(std::ostream& out) {
     out << line;
 }
 
+namespace {
+
+void append_row(std::string& line, const std::string& run, const PrintRecord& block) {
+    line = run;
+    for (const PrintColumn& column : kPrintColumnTable) {
+        line += ',';
+        append_value(line, block.*column.field);
+    }
+    line += '\n';
+}
+
+}  // namespace
+
 void write_csv_rows(std::ostream& out, const RunResult& result) {
     const std::string run = std::to_string(result.run_number);
     std::string line;
-    for (const PrintRecord& block : result.blocks) {
-        line = run;
-        for (const PrintColumn& column : kPrintColumnTable) {
-            line += ',';
-            append_value(line, block.*column.field);
-        }
-        line += '\n';
+    for (std::size_t i = 0; i < result.blocks.size(); ++i) {
+        const PrintRecord& block = result.blocks[i];
+        // The final block repeats the last scheduled row when the run ends
+        // on the schedule (an adaptive run ending at T = TTT): once is enough.
+        if (i > 0 && static_cast<int>(i) == result.final_block &&
+            same_row(block, result.blocks[i - 1]))
+            continue;
+        append_row(line, run, block);
         out << line;
     }
+}
+
+CsvRecorder::CsvRecorder(const Model& model, std::ostream& out, int run_number)
+    : model_(model), out_(out), run_(std::to_string(run_number)) {}
+
+void CsvRecorder::row(double t, const State& s, const Evaluation& e, bool final) {
+    const PrintRecord block = build_print_record(model_, t, s, e);
+    if (final && have_last_ && same_row(block, last_)) return;
+    append_row(line_, run_, block);
+    out_ << line_;
+    last_ = block;
+    have_last_ = true;
 }
 
 }  // namespace paraload
