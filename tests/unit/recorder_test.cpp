@@ -98,7 +98,7 @@ TEST(Recorders, SummaryOnlyKeepsNoBlockAndGivesTheSameSummary) {
 TEST(Recorders, SummaryOnlyLongRunHoldsNothingPerStep) {
     Case c = sample_case();
     c.run.step1 = c.run.step2 = 1e-9;
-    c.run.end_time = 1e9;
+    c.run.end_time = 1e4;  // the longest run the schema accepts is 1e5 s
     c.run.step_switch_time = 1e9;
     c.run.end_altitude = -1e7;
     const Model m = build_model(c, ModelOptions::manual());

@@ -420,10 +420,11 @@ TEST_F(CliSafety, EveryKindOfWarningIsOnStandardErrorOnceWithItsCount) {
 }
 
 TEST_F(CliSafety, ARunEndingUnderAnUnreliableWarningHasItsOwnStatus) {
-    // RK4 at DT = 0.5 s, unstable for the riser from the first step, under
-    // --rk4-stability warn, ended by TTT = 0.4 s before the state overflows.
+    // RK4 at DT = 0.3 s, unstable for the riser from the first step, under
+    // --rk4-stability warn, ended by TTT = 0.3 s (two steps) before the state
+    // overflows. (A step longer than the run is refused as input.)
     const std::string deck = sample_with_times(
-        "unstable.deck", "        0.       0.5       0.5        1.        1.       0.4       0.4");
+        "unstable.deck", "        0.       0.3       0.3        1.        1.       0.3       0.3");
     const Outcome o = run("run " + deck + " -q --rk4-stability warn --csv s.csv");
     EXPECT_EQ(o.status, 6) << o.err;
     EXPECT_NE(o.err.find("[rk4-unstable]; the results after it are not reliable"),
