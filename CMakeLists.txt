@@ -117,6 +117,10 @@ if(PARALOAD_FAST_START AND NOT PARALOAD_SANITIZE)
   target_compile_options(paraload_core PRIVATE -ffunction-sections -fdata-sections)
 endif()
 paraload_command_link(paraload)
+# [study] paraload report.
+target_sources(paraload PRIVATE app/report_command.cpp)
+target_link_libraries(paraload PRIVATE paraload_study)
+# [/study]
 
 enable_testing()
 add_subdirectory(tests)

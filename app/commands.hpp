@@ -40,4 +40,16 @@ struct PlotArgs {
 };
 int plot_command(const PlotArgs& args);
 
+struct ReportArgs {
+    std::string study;       // the study database
+    std::string output_dir;  // report.json, report.html, figures/
+    double confidence = 0.90;
+    double percentile = 0;  // whose needed case count is stated; 0: the 99.865th
+    std::string worst_output;
+    std::size_t worst_count = 10;
+    std::string gnuplot = "gnuplot";
+    bool quiet = false;
+};
+int report_command(const ReportArgs& args);
+
 }  // namespace paraload::app

@@ -109,6 +109,28 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     plot_cmd->add_option("-o,--output", plot.output_dir, "The folder for the figures")->required();
 
+    ReportArgs report;
+    CLI::App* report_cmd = app.add_subcommand(
+        "report", "The report of a dispersion study: report.json, report.html and figures");
+    report_cmd->add_option("STUDY", report.study, "A study database written by paraload disperse")
+        ->required();
+    report_cmd->add_option("-o,--output", report.output_dir, "The folder for the report")
+        ->required();
+    report_cmd
+        ->add_option("--confidence", report.confidence,
+                     "Confidence of the percentile bounds (default 0.90)")
+        ->check(CLI::Range(0.0, 1.0));
+    report_cmd
+        ->add_option("--percentile", report.percentile,
+                     "The percentile whose needed case count is stated (default 0.99865)")
+        ->check(CLI::Range(0.0, 1.0));
+    report_cmd->add_option("--worst", report.worst_output,
+                           "The output the worst cases are the largest of (default "
+                           "peak_tension_N, else the first output)");
+    report_cmd->add_option("--worst-count", report.worst_count,
+                           "How many worst cases (default 10)");
+    report_cmd->add_flag("-q,--quiet", report.quiet, "Do not list the files written");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -118,6 +140,7 @@ int main(int argc, char** argv) {
     try {
         if (*run_cmd) return run_command(run);
         if (*convert_cmd) return convert_command(convert);
+        if (*report_cmd) return report_command(report);
         return plot_command(plot);
     } catch (const paraload::InputError& e) {
         std::cerr << e.what() << '\n';

@@ -9,8 +9,8 @@ foreach(tier unit invariants validation)
   if(${tier}_sources)
     add_executable(${tier}_tests ${${tier}_sources})
     target_link_libraries(${tier}_tests PRIVATE paraload_core GTest::gtest_main)
-    # [study] the unit tests cover src/paraload/study/ too.
-    if(tier STREQUAL "unit")
+    # [study] the unit and validation tests cover src/paraload/study/ too.
+    if(tier STREQUAL "unit" OR tier STREQUAL "validation")
       target_link_libraries(${tier}_tests PRIVATE paraload_study)
     endif()
     target_compile_definitions(${tier}_tests PRIVATE
