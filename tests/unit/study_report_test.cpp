@@ -432,3 +432,42 @@ TEST(StudyReportHistogram, EveryValueInABin) {
     EXPECT_EQ(total, v.size());
     EXPECT_TRUE(histogram(std::vector<double>{}).empty());
 }
+
+TEST(StudyReport, SpearmanOverTheCasesWithValues) {
+    // Output "b" lacks a value in some cases and input "x" in one: each
+    // correlation is Spearman's over the pairs with both values.
+    TempDir dir;
+    const std::string db = dir.file("gaps.db");
+    StudyInfo info;
+    info.version = "0.1.0";
+    info.case_count = 300;
+    info.sampling = "mc";
+    info.inputs = {"x", "z"};
+    info.outputs = {"a", "b"};
+    std::vector<double> xs, zs, as, bs;
+    {
+        StudyStore store(db, info);
+        for (std::uint64_t i = 0; i < 300; ++i) {
+            const double x = i == 7 ? std::nan("") : case_uniform(3, i, 0);
+            const double z = case_uniform(3, i, 1);
+            const double a = z + 0.3 * case_uniform(3, i, 2);
+            const double b = i % 10 == 3 ? std::nan("") : z * z - 0.5 * case_uniform(3, i, 3);
+            xs.push_back(x), zs.push_back(z), as.push_back(a), bs.push_back(b);
+            store.add({i, CaseStatus::ok, "", {x, z}, {a, b}});
+        }
+    }
+    const auto expected = [](const std::vector<double>& in, const std::vector<double>& out) {
+        std::vector<double> x, y;
+        for (std::size_t k = 0; k < in.size(); ++k)
+            if (std::isfinite(in[k]) && std::isfinite(out[k]))
+                x.push_back(in[k]), y.push_back(out[k]);
+        return spearman(x, y);
+    };
+    const StudyReport r = make_report(db);
+    EXPECT_NEAR(r.outputs[0].spearman[0], expected(xs, as), 1e-14);
+    EXPECT_NEAR(r.outputs[0].spearman[1], expected(zs, as), 1e-14);
+    EXPECT_NEAR(r.outputs[1].spearman[0], expected(xs, bs), 1e-14);
+    EXPECT_NEAR(r.outputs[1].spearman[1], expected(zs, bs), 1e-14);
+    EXPECT_GT(r.outputs[0].spearman[1], 0.8);
+    EXPECT_EQ(r.outputs[1].summary.count, 270u);
+}

@@ -313,14 +313,14 @@ std::string figure_script(const StudyReport& r, std::size_t j) {
     });
     const int tornado_height = 160 + 34 * static_cast<int>(order.size());
 
-    const auto terminal = [&](const std::string& kind, int height) {
+    const auto terminal = [&](const std::string& kind, int width, int height) {
         std::string t;
         t += "  if (format eq 'svg') {\n";
-        t += "    set terminal svg size 900," + std::to_string(height) +
+        t += "    set terminal svg size " + std::to_string(width) + "," + std::to_string(height) +
              " noenhanced font 'Helvetica,14' background rgb 'white'\n";
         t += "  } else {\n";
-        t += "    set terminal pngcairo size 900," + std::to_string(height) +
-             " noenhanced font 'Helvetica,12' background rgb 'white'\n";
+        t += "    set terminal pngcairo size " + std::to_string(width) + "," +
+             std::to_string(height) + " noenhanced font 'Helvetica,12' background rgb 'white'\n";
         t += "  }\n";
         t += "  set output '" + stem + "_" + kind + ".' . format\n";
         return t;
@@ -334,22 +334,23 @@ std::string figure_script(const StudyReport& r, std::size_t j) {
     }
     s += "do for [format in 'svg png'] {\n";
     // Histogram.
-    s += "  reset\n" + terminal("histogram", 480);
+    s += "  reset\n" + terminal("histogram", 640, 440);
     s += "  set title 'Histogram of ' . name\n  set xlabel name\n  set ylabel 'cases'\n";
     s += "  set grid\n  set key off\n  set yrange [0:*]\n  set offsets 0, 0, graph 0.35, 0\n";
     s += "  set style fill solid 0.6 border rgb '#1f4e9c'\n" + xrange + marks;
     s += "  plot $hist using 1:2:3 with boxes linecolor rgb '#6d8fd0'\n  set output\n";
     // Empirical CDF.
-    s += "  reset\n" + terminal("cdf", 480);
+    s += "  reset\n" + terminal("cdf", 640, 440);
     s += "  set title 'Empirical CDF of ' . name\n  set xlabel name\n";
-    s += "  set ylabel 'fraction of cases at or below'\n  set grid\n  set key off\n";
+    s += "  set ylabel 'fraction of cases'\n  set grid\n  set key off\n";
     s += "  set yrange [0:1.05]\n" + xrange + marks;
     s += "  plot $cdf using 1:2 with steps linewidth 2 linecolor rgb '#1f4e9c'\n  set output\n";
     // Tornado.
     if (!order.empty()) {
-        s += "  reset\n" + terminal("tornado", tornado_height);
+        s += "  reset\n" + terminal("tornado", 900, tornado_height);
         s += "  set title 'Sensitivity of ' . name . ': Spearman rank correlation'\n";
-        s += "  set xrange [-1:1]\n  set yrange [0.3:" + std::to_string(order.size()) +
+        s += "  set xrange [-1.25:1.25]\n  set xtics -1, 0.5, 1\n  set yrange [0.3:" +
+             std::to_string(order.size()) +
              ".7]\n  set grid xtics\n  set key off\n  set xzeroaxis linewidth 1.5\n";
         s += "  set xlabel 'rank correlation with ' . name\n  set lmargin 34\n";
         s += "  set ytics (";
@@ -384,7 +385,8 @@ std::string report_html(const StudyReport& r, const std::vector<ReportFigure>& f
          ".wide{overflow-x:auto}.ok{color:#17692b;font-weight:bold}"
          ".bad{color:#c00000;font-weight:bold}\n"
          "pre{background:#f5f5f5;padding:0.8em;overflow-x:auto;font-size:0.85em}\n"
-         "figure{margin:1em 0}figure svg{max-width:100%;height:auto}"
+         ".figs{display:flex;flex-wrap:wrap;gap:0 1.5em}.figs figure{flex:1 1 480px;margin:1em 0}"
+         "figure svg{max-width:100%;height:auto}"
          "figcaption{font-size:0.9em;color:#555}\n"
          "details{margin:0.5em 0}summary{cursor:pointer;color:#1f4e9c}\n";
     h += "</style>\n</head>\n<body>\n";
@@ -431,6 +433,31 @@ std::string report_html(const StudyReport& r, const std::vector<ReportFigure>& f
     h += r.requirement.enough ? "<span class=\"ok\">enough</span>.</p>\n"
                               : "<span class=\"bad\">not enough</span>.</p>\n";
 
+    // Every output at a glance, linked to its section.
+    h += "<h2>Summary</h2>\n<div class=\"wide\"><table>\n<tr><th class=\"t\">output</th>"
+         "<th>count</th><th>mean</th><th>σ</th><th>max</th>";
+    const std::size_t design = r.options.percentiles.empty() ? 0 : r.options.percentiles.size() - 1;
+    const std::string design_name = r.options.percentiles.empty()
+                                        ? std::string()
+                                        : percentile_name(r.options.percentiles[design]);
+    if (!design_name.empty())
+        h += "<th>" + design_name + "</th><th>" + design_name + " upper bound</th>";
+    h += "</tr>\n";
+    for (std::size_t j = 0; j < r.outputs.size(); ++j) {
+        const OutputReport& o = r.outputs[j];
+        h += "<tr><td class=\"t\"><a href=\"#output-" + std::to_string(j + 1) + "\">" + e(o.name) +
+             "</a></td><td>" + std::to_string(o.summary.count) + "</td><td>" +
+             shown(o.summary.mean) + "</td><td>" + shown(o.summary.sigma) + "</td><td>" +
+             shown(o.summary.max) + "</td>";
+        if (!design_name.empty() && design < o.percentiles.size()) {
+            const PercentileEstimate& p = o.percentiles[design];
+            h += "<td>" + shown(p.value) + "</td><td>" + (p.upper ? shown(*p.upper) : "n/a") +
+                 "</td>";
+        }
+        h += "</tr>\n";
+    }
+    h += "</table></div>\n";
+
     // The outputs.
     h += "<h2>Outputs</h2>\n<p>Bounds are one-sided, distribution-free, from order statistics at " +
          std::string(conf) + " % confidence each; n/a: too few cases for a bound.</p>\n";
@@ -442,7 +469,7 @@ std::string report_html(const StudyReport& r, const std::vector<ReportFigure>& f
              "</td><td>" + shown(o.summary.sigma) + "</td><td>" + shown(o.summary.min) +
              "</td><td>" + shown(o.summary.max) + "</td></tr>\n</table>\n";
         h += "<table>\n<tr><th class=\"t\">percentile</th><th>value</th><th>lower bound</th>"
-             "<th>upper bound</th><th>cases needed</th></tr>\n";
+             "<th>upper bound</th><th>cases needed<br>for the upper bound</th></tr>\n";
         for (const PercentileEstimate& p : o.percentiles) {
             const bool enough = o.summary.count >= p.cases_needed;
             h += "<tr><td class=\"t\">" + percentile_name(p.p) + "</td><td>" + shown(p.value) +
@@ -451,12 +478,14 @@ std::string report_html(const StudyReport& r, const std::vector<ReportFigure>& f
                  (enough ? "ok" : "bad") + "\">" + std::to_string(p.cases_needed) + "</td></tr>\n";
         }
         h += "</table>\n";
+        h += "<div class=\"figs\">\n";
         for (std::size_t f = 0; f < figures.size(); ++f) {
             if (figures[f].output != j) continue;
             h += "<figure>\n" + (f < svgs.size() ? svgs[f] : std::string()) + "\n<figcaption>" +
                  e(figures[f].caption) + " (figures/" + e(figures[f].stem) +
                  ".png)</figcaption>\n</figure>\n";
         }
+        h += "</div>\n";
         if (!r.info.inputs.empty()) {
             h += "<details><summary>Spearman rank correlations</summary>\n<table>\n"
                  "<tr><th class=\"t\">input</th><th>ρ</th></tr>\n";

@@ -18,13 +18,14 @@ void check_fraction(double v, const char* what) {
 }
 
 // Pearson's correlation of two rank vectors (Spearman's of the values).
-double rank_correlation(const std::vector<double>& rx, const std::vector<double>& ry) {
+template <typename RankX>
+double rank_correlation(const std::vector<RankX>& rx, const std::vector<double>& ry) {
     const std::size_t n = rx.size();
     if (n < 2) return kNaN;
     const double mean = 0.5 * static_cast<double>(n + 1);
     double sxy = 0, sxx = 0, syy = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        const double dx = rx[i] - mean, dy = ry[i] - mean;
+        const double dx = static_cast<double>(rx[i]) - mean, dy = ry[i] - mean;
         sxy += dx * dy;
         sxx += dx * dx;
         syy += dy * dy;
@@ -126,6 +127,10 @@ StudyReport make_report(const std::string& database, const ReportOptions& option
             r.failed.push_back({row.case_index, row.status, row.message, row.inputs});
     });
 
+    std::vector<std::size_t> ranked_rows{std::numeric_limits<std::size_t>::max()};
+    // Ranks (integers or halves) are exact in a float below 2^23 cases: half
+    // the memory of doubles.
+    std::vector<std::vector<float>> input_ranks;
     std::size_t fewest = info.outputs.empty() ? 0 : std::numeric_limits<std::size_t>::max();
     for (std::size_t j = 0; j < outputs.size(); ++j) {
         OutputReport out;
@@ -148,19 +153,42 @@ StudyReport make_report(const std::string& database, const ReportOptions& option
             out.histogram = histogram(sorted);
             out.cdf = empirical_cdf(sorted, options.cdf_points);
         }
-        // Spearman over the cases with a finite output (and input).
-        std::vector<double> x, y;
-        x.reserve(rows.size());
+        // Spearman over the cases with a finite output (and input). The
+        // inputs' ranks over these cases are kept for the next output, which
+        // usually has the same cases (the successful ones): one sort per
+        // input and output instead of two per pair.
+        std::vector<double> y;
         y.reserve(rows.size());
+        for (std::size_t k : rows) y.push_back(column[k]);
+        const std::vector<double> output_ranks = average_ranks(y);
+        if (rows != ranked_rows) {
+            ranked_rows = rows;
+            input_ranks.assign(inputs.size(), {});
+            std::vector<double> x;
+            for (std::size_t i = 0; i < inputs.size(); ++i) {
+                x.clear();
+                bool finite = true;
+                for (std::size_t k : rows) {
+                    finite = finite && std::isfinite(inputs[i][k]);
+                    x.push_back(inputs[i][k]);
+                }
+                if (!finite) continue;  // ranked per pair, below
+                const std::vector<double> ranks = average_ranks(x);
+                input_ranks[i].assign(ranks.begin(), ranks.end());
+            }
+        }
         for (std::size_t i = 0; i < inputs.size(); ++i) {
-            x.clear();
-            y.clear();
+            if (!input_ranks[i].empty() || rows.empty()) {
+                out.spearman.push_back(rank_correlation(input_ranks[i], output_ranks));
+                continue;
+            }
+            std::vector<double> x, yi;
             for (std::size_t k : rows) {
                 if (!std::isfinite(inputs[i][k])) continue;
                 x.push_back(inputs[i][k]);
-                y.push_back(column[k]);
+                yi.push_back(column[k]);
             }
-            out.spearman.push_back(rank_correlation(average_ranks(x), average_ranks(y)));
+            out.spearman.push_back(rank_correlation(average_ranks(x), average_ranks(yi)));
         }
         r.outputs.push_back(std::move(out));
     }
