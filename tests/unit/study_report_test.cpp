@@ -229,6 +229,16 @@ TEST(StudyReport, BoundsCoverTheTrueQuantileAtTheirConfidence) {
     EXPECT_GE(lower_held, 47);
 }
 
+TEST(StudyReport, OutputsReadInPassesGiveTheSameReport) {
+    TempDir dir;
+    const std::string db = dir.file("study.db");
+    build_study(db);
+    ReportOptions small;
+    small.output_memory = 1;  // one output column per pass over the store
+    const auto one = report_json(make_report(db)), passes = report_json(make_report(db, small));
+    EXPECT_EQ(one.dump(), passes.dump());
+}
+
 TEST(StudyReport, WorstAndFailedCases) {
     TempDir dir;
     const std::string db = dir.file("study.db");

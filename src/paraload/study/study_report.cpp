@@ -102,16 +102,19 @@ StudyReport make_report(const std::string& database, const ReportOptions& option
         worst_column = static_cast<std::size_t>(it - info.outputs.begin());
     }
 
-    // One column of doubles per input and output, filled row by row.
-    std::vector<std::vector<double>> inputs(info.inputs.size()), outputs(info.outputs.size());
+    // Pass 1: the counts, the failed cases, the worst cases (a heap of the
+    // best so far) and the inputs, as columns.
+    std::vector<std::vector<double>> input_values(info.inputs.size());
     std::vector<std::uint64_t> case_index;
+    const auto better = [](const WorstCase& a, const WorstCase& b) {
+        if (a.value != b.value) return a.value > b.value;
+        return a.case_index < b.case_index;  // ties by index: independent of the order read
+    };
     for_each_case(database, [&](const CaseRow& row) {
         ++r.case_rows;
         case_index.push_back(row.case_index);
-        for (std::size_t i = 0; i < inputs.size(); ++i)
-            inputs[i].push_back(i < row.inputs.size() ? row.inputs[i] : kNaN);
-        for (std::size_t j = 0; j < outputs.size(); ++j)
-            outputs[j].push_back(j < row.outputs.size() ? row.outputs[j] : kNaN);
+        for (std::size_t i = 0; i < input_values.size(); ++i)
+            input_values[i].push_back(i < row.inputs.size() ? row.inputs[i] : kNaN);
         switch (row.status) {
             case CaseStatus::ok:
                 ++r.ok_cases;
@@ -125,72 +128,123 @@ StudyReport make_report(const std::string& database, const ReportOptions& option
         }
         if (row.status != CaseStatus::ok && r.failed.size() < options.failed_listed)
             r.failed.push_back({row.case_index, row.status, row.message, row.inputs});
+        if (!r.worst_output.empty() && options.worst_count > 0 &&
+            worst_column < row.outputs.size() && std::isfinite(row.outputs[worst_column])) {
+            WorstCase c{row.case_index, row.outputs[worst_column], row.inputs};
+            if (r.worst.size() < options.worst_count) {
+                r.worst.push_back(std::move(c));
+                std::push_heap(r.worst.begin(), r.worst.end(), better);  // the least bad on top
+            } else if (better(c, r.worst.front())) {
+                std::pop_heap(r.worst.begin(), r.worst.end(), better);
+                r.worst.back() = std::move(c);
+                std::push_heap(r.worst.begin(), r.worst.end(), better);
+            }
+        }
     });
+    std::sort_heap(r.worst.begin(), r.worst.end(), better);  // largest first
+    const std::size_t n = case_index.size();
 
+    // The inputs serve only the rank correlations from here: each column is
+    // replaced by its ranks as floats (exact for integers and halves below
+    // 2^23 cases), which keep the values' order and ties, in half the memory.
+    std::vector<std::vector<float>> inputs(input_values.size());
+    for (std::size_t i = 0; i < input_values.size(); ++i) {
+        std::vector<double>& v = input_values[i];
+        std::vector<std::size_t> finite;
+        std::vector<double> x;
+        for (std::size_t k = 0; k < n; ++k)
+            if (std::isfinite(v[k])) finite.push_back(k), x.push_back(v[k]);
+        const std::vector<double> ranks = average_ranks(x);
+        inputs[i].assign(n, std::numeric_limits<float>::quiet_NaN());
+        for (std::size_t m = 0; m < finite.size(); ++m)
+            inputs[i][finite[m]] = static_cast<float>(ranks[m]);
+        std::vector<double>().swap(v);
+    }
+
+    // Pass 2 and on: the outputs, as many columns at a time as fit in
+    // options.output_memory, so that the memory does not grow with the number of outputs.
+    const std::size_t group = std::max<std::size_t>(
+        1, options.output_memory / (sizeof(double) * std::max<std::size_t>(n, 1)));
     std::vector<std::size_t> ranked_rows{std::numeric_limits<std::size_t>::max()};
-    // Ranks (integers or halves) are exact in a float below 2^23 cases: half
-    // the memory of doubles.
-    std::vector<std::vector<float>> input_ranks;
+    std::vector<std::vector<float>> input_ranks;  // over ranked_rows
     std::size_t fewest = info.outputs.empty() ? 0 : std::numeric_limits<std::size_t>::max();
-    for (std::size_t j = 0; j < outputs.size(); ++j) {
-        OutputReport out;
-        out.name = info.outputs[j];
-        const std::vector<double>& column = outputs[j];
-        out.summary = summarize(column);
-        fewest = std::min(fewest, out.summary.count);
+    for (std::size_t first = 0; first < info.outputs.size(); first += group) {
+        const std::size_t last = std::min(info.outputs.size(), first + group);
+        std::vector<std::vector<double>> outputs(last - first);
+        for (auto& column : outputs) column.reserve(n);
+        std::size_t at = 0;
+        for_each_case(database, [&](const CaseRow& row) {
+            // Another process may be adding rows: refuse to mix two states.
+            if (at >= n || case_index[at] != row.case_index)
+                throw StudyStoreError(
+                    "the study changed while it was being read (a run still "
+                    "writing it?): report it when the run has finished");
+            ++at;
+            for (std::size_t j = first; j < last; ++j)
+                outputs[j - first].push_back(j < row.outputs.size() ? row.outputs[j] : kNaN);
+        });
+        if (at != n)
+            throw StudyStoreError(
+                "the study changed while it was being read (a run still "
+                "writing it?): report it when the run has finished");
+        for (std::size_t j = first; j < last; ++j) {
+            OutputReport out;
+            out.name = info.outputs[j];
+            std::vector<double>& column = outputs[j - first];
+            out.summary = summarize(column);
+            fewest = std::min(fewest, out.summary.count);
 
-        std::vector<std::size_t> rows;  // the cases with a finite value
-        rows.reserve(out.summary.count);
-        for (std::size_t k = 0; k < column.size(); ++k)
-            if (std::isfinite(column[k])) rows.push_back(k);
-        {
-            std::vector<double> sorted;
-            sorted.reserve(rows.size());
-            for (std::size_t k : rows) sorted.push_back(column[k]);
-            std::sort(sorted.begin(), sorted.end());
-            for (double p : options.percentiles)
-                out.percentiles.push_back(estimate_percentile(sorted, p, options.confidence));
-            out.histogram = histogram(sorted);
-            out.cdf = empirical_cdf(sorted, options.cdf_points);
-        }
-        // Spearman over the cases with a finite output (and input). The
-        // inputs' ranks over these cases are kept for the next output, which
-        // usually has the same cases (the successful ones): one sort per
-        // input and output instead of two per pair.
-        std::vector<double> y;
-        y.reserve(rows.size());
-        for (std::size_t k : rows) y.push_back(column[k]);
-        const std::vector<double> output_ranks = average_ranks(y);
-        if (rows != ranked_rows) {
-            ranked_rows = rows;
-            input_ranks.assign(inputs.size(), {});
-            std::vector<double> x;
-            for (std::size_t i = 0; i < inputs.size(); ++i) {
-                x.clear();
-                bool finite = true;
-                for (std::size_t k : rows) {
-                    finite = finite && std::isfinite(inputs[i][k]);
-                    x.push_back(inputs[i][k]);
+            std::vector<std::size_t> rows;  // the cases with a finite value
+            rows.reserve(out.summary.count);
+            for (std::size_t k = 0; k < column.size(); ++k)
+                if (std::isfinite(column[k])) rows.push_back(k);
+            std::vector<double> y;
+            y.reserve(rows.size());
+            for (std::size_t k : rows) y.push_back(column[k]);
+            std::vector<double>().swap(column);
+            {
+                std::vector<double> sorted = y;
+                std::sort(sorted.begin(), sorted.end());
+                for (double p : options.percentiles)
+                    out.percentiles.push_back(estimate_percentile(sorted, p, options.confidence));
+                out.histogram = histogram(sorted);
+                out.cdf = empirical_cdf(sorted, options.cdf_points);
+            }
+            // Spearman over the cases with a finite output (and input). The
+            // inputs' ranks over these cases are kept for the next output,
+            // which usually has the same cases (the successful ones).
+            const std::vector<double> output_ranks = average_ranks(y);
+            if (rows != ranked_rows) {
+                ranked_rows = rows;
+                input_ranks.assign(inputs.size(), {});
+                std::vector<double> x;
+                for (std::size_t i = 0; i < inputs.size(); ++i) {
+                    x.clear();
+                    bool finite = true;
+                    for (std::size_t k : rows) {
+                        finite = finite && std::isfinite(inputs[i][k]);
+                        x.push_back(inputs[i][k]);
+                    }
+                    if (!finite) continue;  // ranked per pair, below
+                    const std::vector<double> ranks = average_ranks(x);
+                    input_ranks[i].assign(ranks.begin(), ranks.end());
                 }
-                if (!finite) continue;  // ranked per pair, below
-                const std::vector<double> ranks = average_ranks(x);
-                input_ranks[i].assign(ranks.begin(), ranks.end());
             }
+            for (std::size_t i = 0; i < inputs.size(); ++i) {
+                if (!input_ranks[i].empty() || rows.empty()) {
+                    out.spearman.push_back(rank_correlation(input_ranks[i], output_ranks));
+                    continue;
+                }
+                std::vector<double> x, yi;
+                for (std::size_t m = 0; m < rows.size(); ++m) {
+                    if (!std::isfinite(inputs[i][rows[m]])) continue;
+                    x.push_back(inputs[i][rows[m]]);
+                    yi.push_back(y[m]);
+                }
+                out.spearman.push_back(rank_correlation(average_ranks(x), average_ranks(yi)));
+            }
+            r.outputs.push_back(std::move(out));
         }
-        for (std::size_t i = 0; i < inputs.size(); ++i) {
-            if (!input_ranks[i].empty() || rows.empty()) {
-                out.spearman.push_back(rank_correlation(input_ranks[i], output_ranks));
-                continue;
-            }
-            std::vector<double> x, yi;
-            for (std::size_t k : rows) {
-                if (!std::isfinite(inputs[i][k])) continue;
-                x.push_back(inputs[i][k]);
-                yi.push_back(column[k]);
-            }
-            out.spearman.push_back(rank_correlation(average_ranks(x), average_ranks(yi)));
-        }
-        r.outputs.push_back(std::move(out));
     }
 
     r.requirement.percentile = options.requested_percentile;
@@ -198,27 +252,6 @@ StudyReport make_report(const std::string& database, const ReportOptions& option
     r.requirement.cases_needed = cases_needed(options.requested_percentile, options.confidence);
     r.requirement.cases_available = fewest;
     r.requirement.enough = !info.outputs.empty() && fewest >= r.requirement.cases_needed;
-
-    if (!r.worst_output.empty()) {
-        const std::vector<double>& column = outputs[worst_column];
-        std::vector<std::size_t> rows;
-        for (std::size_t k = 0; k < column.size(); ++k)
-            if (std::isfinite(column[k])) rows.push_back(k);
-        const std::size_t count = std::min(options.worst_count, rows.size());
-        // Largest first; ties by case index, so the list does not depend on the sort.
-        std::partial_sort(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(count),
-                          rows.end(), [&](std::size_t a, std::size_t b) {
-                              if (column[a] != column[b]) return column[a] > column[b];
-                              return case_index[a] < case_index[b];
-                          });
-        for (std::size_t w = 0; w < count; ++w) {
-            WorstCase c;
-            c.case_index = case_index[rows[w]];
-            c.value = column[rows[w]];
-            for (const auto& in : inputs) c.inputs.push_back(in[rows[w]]);
-            r.worst.push_back(std::move(c));
-        }
-    }
     return r;
 }
 

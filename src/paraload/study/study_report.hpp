@@ -3,7 +3,9 @@
 // bounds, a histogram and an empirical CDF; the Spearman sensitivity of
 // each output to each input; the worst cases with their inputs; the failed
 // cases. Computed from the study database alone, streaming over its rows:
-// only the value columns are held (8 bytes per value), never whole rows.
+// never whole rows, only columns: the inputs' ranks (4 bytes a value, 8
+// for the ranks over the cases with an output), the outputs read a few at a
+// time within ReportOptions::output_memory (docs/dispersion.md).
 // No files are written here (report_writers.hpp writes them).
 #pragma once
 
@@ -27,6 +29,9 @@ struct ReportOptions {
     std::size_t worst_count = 10;
     std::size_t failed_listed = 1000;  // failed cases listed (all are counted)
     std::size_t cdf_points = 1000;     // the empirical CDF drawn at most at so many points
+    // The output columns are read in passes over the store, as many at a
+    // time as fit in this many bytes (at least one).
+    std::size_t output_memory = std::size_t{32} << 20;
 };
 
 struct HistogramBin {
