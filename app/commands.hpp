@@ -44,7 +44,7 @@ struct ReportArgs {
     std::string study;       // the study database
     std::string output_dir;  // report.json, report.html, figures/
     double confidence = 0.90;
-    double percentile = 0;  // whose needed case count is stated; 0: the 99.865th
+    double percentile = 0.99865;  // whose needed case count is stated
     std::string worst_output;
     std::size_t worst_count = 10;
     std::string gnuplot = "gnuplot";

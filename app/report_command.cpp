@@ -21,7 +21,7 @@ int report_command(const ReportArgs& a) {
     options.confidence = a.confidence;
     options.worst_output = a.worst_output;
     options.worst_count = a.worst_count;
-    if (a.percentile > 0) options.requested_percentile = a.percentile;
+    options.requested_percentile = a.percentile;
     try {
         const study::StudyReport report = study::make_report(a.study, options);
         for (const std::string& f : study::write_report(report, a.output_dir, a.gnuplot))
@@ -36,7 +36,7 @@ int report_command(const ReportArgs& a) {
         std::cerr << "paraload report: " << a.study << ": " << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::invalid_argument& e) {
-        std::cerr << "paraload report: " << e.what() << '\n';
+        std::cerr << "paraload report: " << a.study << ": " << e.what() << '\n';
         return kExitUsage;
     } catch (const study::ReportWriteError& e) {
         std::cerr << "paraload report: " << e.what() << '\n';

@@ -133,7 +133,11 @@ TEST_F(ReportCli, BadInputIsRefused) {
     EXPECT_NE(err_.find("cannot create the report folder"), std::string::npos) << err_;
 
     EXPECT_EQ(report(path("study.db") + " -o " + path("out") + " --worst nothing"), 2);
-    EXPECT_NE(err_.find("no output named 'nothing'"), std::string::npos) << err_;
+    EXPECT_NE(err_.find("no output named 'nothing' (expected one of: peak_tension_N,"),
+              std::string::npos)
+        << err_;
+    EXPECT_EQ(report(path("study.db") + " -o " + path("out") + " --percentile 0"), 2);
+    EXPECT_NE(err_.find("percentile must lie strictly between 0 and 1"), std::string::npos) << err_;
     EXPECT_FALSE(fs::exists(dir_ / "out" / "report.html"));
     EXPECT_EQ(report(path("study.db")), 2);  // -o is required
 }

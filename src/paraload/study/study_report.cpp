@@ -97,8 +97,12 @@ StudyReport make_report(const std::string& database, const ReportOptions& option
     std::size_t worst_column = 0;
     if (!r.worst_output.empty()) {
         const auto it = std::find(info.outputs.begin(), info.outputs.end(), r.worst_output);
-        if (it == info.outputs.end())
-            throw std::invalid_argument("the study has no output named '" + r.worst_output + "'");
+        if (it == info.outputs.end()) {
+            std::string names;
+            for (const std::string& o : info.outputs) names += (names.empty() ? "" : ", ") + o;
+            throw std::invalid_argument("the study has no output named '" + r.worst_output +
+                                        "' (expected one of: " + names + ")");
+        }
         worst_column = static_cast<std::size_t>(it - info.outputs.begin());
     }
 
