@@ -125,7 +125,6 @@ function(paraload_command_link target)
   endif()
 endfunction()
 paraload_command_link(paraload)
-
 include(cmake/paraload_install.cmake)
 
 enable_testing()

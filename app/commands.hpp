@@ -51,4 +51,16 @@ struct SchemaArgs {
 };
 int schema_command(const SchemaArgs& args);
 
+struct ReportArgs {
+    std::string study;       // the study database
+    std::string output_dir;  // report.json, report.html, figures/
+    double confidence = 0.90;
+    double percentile = 0.99865;  // whose needed case count is stated
+    std::string worst_output;
+    std::size_t worst_count = 10;
+    std::string gnuplot = "gnuplot";
+    bool quiet = false;
+};
+int report_command(const ReportArgs& args);
+
 }  // namespace paraload::app
