@@ -1,0 +1,225 @@
+// The SI time series (run/time_series_recorder.hpp): its every-row series is
+// the CSV's rows in SI (radians for degrees, the other columns the same
+// bits); its every-step series has one entry per accepted state, in time
+// order, and its peak tension is within the summary's located peak; at
+// chosen times it records the first accepted state at or after each.
+#include "paraload/run/time_series_recorder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "paraload/integrate/integrator_settings.hpp"
+#include "paraload/io/deck/deck_reader.hpp"
+#include "paraload/io/output/csv_writer.hpp"
+#include "paraload/run/run_control.hpp"
+#include "paraload/run/run_summary.hpp"
+
+namespace paraload {
+namespace {
+
+const std::string kSample = std::string(PARALOAD_TEST_DATA) + "/validation/data/sample.deck";
+
+struct Variant {
+    const char* name;
+    ModelOptions options;
+    IntegratorSettings settings;
+};
+
+std::vector<Variant> setups() {
+    return {{"rk4-1973", ModelOptions::listing_1973(), IntegratorSettings::rk4()},
+            {"rk4-manual", ModelOptions::manual(), IntegratorSettings::rk4()},
+            {"dopri5", ModelOptions::manual(), IntegratorSettings::dopri5(1e-6, 1e-6)},
+            {"ros34pw2", ModelOptions::manual(), IntegratorSettings::ros34pw2(1e-6, 1e-6)}};
+}
+
+Model sample_model(const ModelOptions& options) {
+    return build_model(read_deck_file(kSample).runs.front(), options);
+}
+
+// The CSV's rows as numbers, in kPrintColumnTable's order (RUN dropped).
+std::vector<std::vector<double>> parse_csv(const std::string& text) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::vector<double> row;
+        std::size_t start = line.find(',') + 1;  // after RUN
+        while (start != 0) {
+            const std::size_t end = line.find(',', start);
+            row.push_back(std::strtod(line.substr(start, end - start).c_str(), nullptr));
+            start = end == std::string::npos ? 0 : end + 1;
+        }
+        EXPECT_EQ(row.size(), static_cast<std::size_t>(kPrintColumns)) << line;
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+std::size_t print_index(std::string_view name) {
+    for (std::size_t i = 0; i < kPrintColumnTable.size(); ++i)
+        if (kPrintColumnTable[i].name == name) return i;
+    ADD_FAILURE() << "no CSV column " << name;
+    return 0;
+}
+
+bool in_radians(std::string_view unit) {
+    return unit == "rad" || unit == "rad/s";
+}
+
+TEST(TimeSeriesRecorder, ColumnsAreNamedOnceAndMatchACsvColumn) {
+    for (std::size_t i = 0; i < kSeriesColumns; ++i) {
+        const SeriesColumn& c = kSeriesColumnTable[i];
+        SCOPED_TRACE(std::string(c.name));
+        EXPECT_EQ(static_cast<std::size_t>(c.quantity), i);
+        EXPECT_EQ(find_series_column(c.name), &c);
+        const PrintColumn& p = kPrintColumnTable[print_index(c.print_column)];
+        // Same name and unit as the CSV's column, except where the CSV
+        // prints degrees.
+        if (in_radians(c.unit)) {
+            EXPECT_EQ(p.unit, c.unit == "rad" ? "deg" : "deg/s");
+            EXPECT_NE(c.name, p.name);
+        } else {
+            EXPECT_EQ(c.name, p.name);
+            EXPECT_EQ(c.unit, p.unit);
+        }
+    }
+    EXPECT_EQ(find_series_column("THEDEG"), nullptr);
+    const TimeSeriesRecorder r = TimeSeriesRecorder::every_step();
+    EXPECT_THROW((void)r.column("THEDEG"), std::out_of_range);
+}
+
+TEST(TimeSeriesRecorder, EveryRowIsTheCsvInSi) {
+    for (const Variant& v : setups()) {
+        SCOPED_TRACE(v.name);
+        const Model m = sample_model(v.options);
+        std::ostringstream csv_text;
+        CsvRecorder csv(m, csv_text, 1);
+        TimeSeriesRecorder series = TimeSeriesRecorder::every_row(m);
+        RunOutputs outputs;
+        outputs.recorders = {&csv, &series};
+        outputs.keep_blocks = false;
+        const RunResult r = run_case(m, 1, v.settings, outputs);
+        const std::vector<std::vector<double>> rows = parse_csv(csv_text.str());
+        ASSERT_GT(rows.size(), 10u);
+        ASSERT_EQ(series.size(), rows.size());
+        EXPECT_LE(static_cast<int>(series.size()), r.rows);
+        const double deg = m.k.degrees_per_radian;
+        for (const SeriesColumn& c : kSeriesColumnTable) {
+            SCOPED_TRACE(std::string(c.name));
+            const std::size_t p = print_index(c.print_column);
+            const std::vector<double>& x = series.column(c.quantity);
+            ASSERT_EQ(x.size(), rows.size());
+            for (std::size_t i = 0; i < rows.size(); ++i) {
+                const double csv = rows[i][p];
+                if (std::isnan(csv)) {
+                    EXPECT_TRUE(std::isnan(x[i])) << "row " << i;
+                } else if (in_radians(c.unit)) {
+                    // One rounding in the CSV's x * deg, one in the division.
+                    const double back = csv / deg;
+                    EXPECT_NEAR(x[i], back,
+                                4 * std::numeric_limits<double>::epsilon() * std::abs(back))
+                        << "row " << i;
+                } else {
+                    // The same bits (the CSV's text reads back to its double).
+                    EXPECT_EQ(std::bit_cast<std::uint64_t>(x[i]), std::bit_cast<std::uint64_t>(csv))
+                        << "row " << i << ": " << x[i] << " against " << csv;
+                }
+            }
+        }
+    }
+}
+
+TEST(TimeSeriesRecorder, EveryStepHasEachAcceptedStateInTimeOrder) {
+    for (const Variant& v : setups()) {
+        SCOPED_TRACE(v.name);
+        const Model m = sample_model(v.options);
+        long accepted = 0;
+        double peak_seen = 0;
+        const StepObserver count{[&](double, const State&, const Evaluation& e) {
+            ++accepted;
+            if (std::abs(e.tether.tension) > peak_seen) peak_seen = std::abs(e.tether.tension);
+        }};
+        TimeSeriesRecorder series = TimeSeriesRecorder::every_step();
+        SummaryRecorder summary(m);
+        RunOutputs outputs;
+        outputs.observer = &count;
+        outputs.recorders = {&series, &summary};
+        outputs.keep_blocks = false;
+        const RunResult r = run_case(m, 1, v.settings, outputs);
+        ASSERT_GT(accepted, 100);
+        EXPECT_EQ(static_cast<long>(series.size()), accepted);
+        EXPECT_GE(static_cast<long>(series.size()), r.steps);
+        for (const SeriesColumn& c : kSeriesColumnTable)
+            EXPECT_EQ(series.column(c.quantity).size(), series.size()) << c.name;
+        const std::vector<double>& t = series.column("T");
+        EXPECT_TRUE(std::is_sorted(t.begin(), t.end()));
+        EXPECT_EQ(t.front(), m.input.run.start_time);
+        const std::vector<double>& tension = series.column(SeriesQuantity::riser_tension);
+        const double peak = *std::max_element(tension.begin(), tension.end());
+        EXPECT_EQ(peak, peak_seen);
+        const RunSummary s = summary.finish(r, 0.);
+        ASSERT_TRUE(s.tension.observed);
+        EXPECT_GT(peak, 0.);
+        EXPECT_LE(peak, s.tension.magnitude);
+    }
+}
+
+TEST(TimeSeriesRecorder, ChosenTimesTakeTheFirstAcceptedStateAtOrAfterEach) {
+    for (const Variant& v : setups()) {
+        SCOPED_TRACE(v.name);
+        const Model m = sample_model(v.options);
+        const RunControl& rc = m.input.run;
+        // Before the start, at it, two off the step grid, one repeated, and
+        // one after the end (never reached).
+        const double t0 = rc.start_time, span = rc.end_time - rc.start_time;
+        const std::vector<double> asked{
+            t0 - 1,          t0, t0 + 0.1234567 * span, t0 + 0.31 * span, t0 + 0.31 * span,
+            rc.end_time + 10};
+        TimeSeriesRecorder chosen = TimeSeriesRecorder::at_times(asked);
+        TimeSeriesRecorder all = TimeSeriesRecorder::every_step();
+        RunOutputs outputs;
+        outputs.recorders = {&chosen, &all};
+        outputs.keep_blocks = false;
+        (void)run_case(m, 1, v.settings, outputs);
+        ASSERT_EQ(chosen.times(), asked);
+        ASSERT_EQ(chosen.size(), asked.size() - 1);  // the run ends before the last
+        const std::vector<double>& every_t = all.column("T");
+        ASSERT_LT(every_t.back(), asked.back());
+        for (std::size_t i = 0; i < chosen.size(); ++i) {
+            SCOPED_TRACE(i);
+            const auto j = static_cast<std::size_t>(
+                std::lower_bound(every_t.begin(), every_t.end(), asked[i]) - every_t.begin());
+            ASSERT_LT(j, every_t.size());
+            EXPECT_GE(chosen.column("T")[i], asked[i]);
+            for (const SeriesColumn& c : kSeriesColumnTable) {
+                const double a = chosen.column(c.quantity)[i], b = all.column(c.quantity)[j];
+                EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << c.name;
+            }
+        }
+    }
+}
+
+TEST(TimeSeriesRecorder, UnsortedOrNonFiniteTimesAreRefused) {
+    EXPECT_THROW(TimeSeriesRecorder::at_times({0., 2., 1.}), std::invalid_argument);
+    EXPECT_THROW(TimeSeriesRecorder::at_times({0., std::nan("")}), std::invalid_argument);
+    EXPECT_THROW(TimeSeriesRecorder::at_times({-HUGE_VAL}), std::invalid_argument);
+    try {
+        (void)TimeSeriesRecorder::at_times({0., 2., 1.});
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("time 2"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(TimeSeriesRecorder::at_times({}).size(), 0u);
+}
+
+}  // namespace
+}  // namespace paraload
