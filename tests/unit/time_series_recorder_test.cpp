@@ -112,6 +112,10 @@ TEST(TimeSeriesRecorder, EveryRowIsTheCsvInSi) {
         const std::vector<std::vector<double>> rows = parse_csv(csv_text.str());
         ASSERT_GT(rows.size(), 10u);
         ASSERT_EQ(series.size(), rows.size());
+        // Reserved from the print schedule: room for the rows, not for the steps.
+        const std::size_t room = series.column(SeriesQuantity::time).capacity();
+        EXPECT_GE(room, series.size());
+        EXPECT_LE(room, series.size() + 8);
         EXPECT_LE(static_cast<int>(series.size()), r.rows);
         const double deg = m.k.degrees_per_radian;
         for (const SeriesColumn& c : kSeriesColumnTable) {
@@ -193,6 +197,9 @@ TEST(TimeSeriesRecorder, ChosenTimesTakeTheFirstAcceptedStateAtOrAfterEach) {
         (void)run_case(m, 1, v.settings, outputs);
         ASSERT_EQ(chosen.times(), asked);
         ASSERT_EQ(chosen.size(), asked.size() - 1);  // the run ends before the last
+        // Reserved once for the times asked, never regrown by the steps.
+        for (const SeriesColumn& c : kSeriesColumnTable)
+            EXPECT_EQ(chosen.column(c.quantity).capacity(), asked.size()) << c.name;
         const std::vector<double>& every_t = all.column("T");
         ASSERT_LT(every_t.back(), asked.back());
         for (std::size_t i = 0; i < chosen.size(); ++i) {
