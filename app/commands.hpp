@@ -30,6 +30,7 @@ struct RunArgs {
     // equations (rk4 with the 1973 call sequence, dopri5 at 1e-6 otherwise).
     std::string integrator, rk4_stability;
     double rtol = 0, atol = 0, max_step = 0;
+    long max_evaluations = 0;  // 0: not given
     bool stats = false;
 };
 int run_command(const RunArgs& args);

@@ -100,6 +100,10 @@ void add_run_options(CLI::App* cmd, RunArgs& run) {
         ->check(positive_finite("--rtol"));
     cmd->add_option("--atol", run.atol, "dopri5, ros34pw2: absolute tolerance (default 1e-6)")
         ->check(positive_finite("--atol"));
+    cmd->add_option("--max-evaluations", run.max_evaluations,
+                    "The evaluation budget of a run: past it the run stops as a numerical "
+                    "failure naming the time (default 1e8, about a minute)")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--max-step", run.max_step, "dopri5, ros34pw2: largest step [s] (default 1)")
         ->check(positive_finite("--max-step"));
     cmd->add_option("--rk4-stability", run.rk4_stability,

@@ -118,6 +118,7 @@ RunOverrides overrides_of(const RunArgs& a) {
     if (a.rtol > 0) o.rtol = a.rtol;
     if (a.atol > 0) o.atol = a.atol;
     if (a.max_step > 0) o.max_step = a.max_step;
+    if (a.max_evaluations > 0) o.max_evaluations = a.max_evaluations;
     if (a.rk4_stability == "warn") o.rk4_stability = IntegratorSettings::Rk4Stability::warn;
     if (a.rk4_stability == "off") o.rk4_stability = IntegratorSettings::Rk4Stability::off;
     if (a.rk4_stability == "stop") o.rk4_stability = IntegratorSettings::Rk4Stability::stop;

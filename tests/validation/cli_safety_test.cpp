@@ -490,4 +490,34 @@ TEST_F(CliSafety, ToleranceOptionsMustBePositiveAndFinite) {
     EXPECT_EQ(run("run " + kExamples + "sample_manual.toml -q --rtol 1e-5 --atol 1e-5").status, 0);
 }
 
+// --- The evaluation budget, overridable ------------------------------------
+
+TEST_F(CliSafety, TheEvaluationBudgetIsSetOnTheCommandLineAndInTheCaseFile) {
+    // The sample takes ~2 500 evaluations: a budget of 1 000 stops it as a
+    // numerical failure naming the cause; the default lets it finish.
+    Outcome o = run("run " + kData + "sample.deck -q --max-evaluations 1000 --csv s.csv");
+    EXPECT_EQ(o.status, 3) << o.err;
+    EXPECT_NE(o.err.find("evaluation"), std::string::npos) << o.err;
+    EXPECT_TRUE(fs::exists(path("s.csv.partial")));
+    EXPECT_EQ(run("run " + kData + "sample.deck -q --csv t.csv").status, 0);
+    // The case file's [integration] max_evaluations, and the command line over it.
+    const auto with_budget = [&](const std::string& name, const std::string& value) {
+        std::string text = slurp(kExamples + "sample_manual.toml");
+        const std::string table = "\n[integration]";
+        text.insert(text.find('\n', text.find(table) + 1) + 1, "max_evaluations = " + value + "\n");
+        std::ofstream(path(name)) << text;
+    };
+    with_budget("budget.toml", "500");
+    o = run("run budget.toml -q");
+    EXPECT_EQ(o.status, 3) << o.err;
+    EXPECT_NE(o.err.find("evaluation"), std::string::npos) << o.err;
+    EXPECT_EQ(run("run budget.toml -q --max-evaluations 100000000").status, 0);
+    // Not a whole number > 0: refused with the key named.
+    with_budget("bad_budget.toml", "-5");
+    o = run("run bad_budget.toml -q");
+    EXPECT_EQ(o.status, 1) << o.err;
+    EXPECT_NE(o.err.find("integration.max_evaluations"), std::string::npos) << o.err;
+    EXPECT_NE(run("run " + kData + "sample.deck -q --max-evaluations 0").status, 0);
+}
+
 }  // namespace

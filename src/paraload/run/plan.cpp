@@ -44,10 +44,17 @@ IntegratorSettings integrator_for(const ModelOptions& options, const CaseIntegra
     if (c.atol) s.atol = *c.atol;
     if (c.max_step) s.max_step = *c.max_step;
     if (c.rk4_stability) s.rk4_stability = *c.rk4_stability;
+    if (c.max_evaluations) s.max_evaluations = *c.max_evaluations;
     if (o.rtol) s.rtol = *o.rtol;
     if (o.atol) s.atol = *o.atol;
     if (o.max_step) s.max_step = *o.max_step;
     if (o.rk4_stability) s.rk4_stability = *o.rk4_stability;
+    if (o.max_evaluations) {
+        if (*o.max_evaluations <= 0)
+            throw PlanError("max_evaluations: expected a whole number of evaluations > 0, found " +
+                            std::to_string(*o.max_evaluations));
+        s.max_evaluations = *o.max_evaluations;
+    }
     if (auto problem = integrator_problem(s, options)) {
         // A conflict the overrides make (the 1973 equations over a case's
         // dopri5) names the case's choice; one the case makes alone was

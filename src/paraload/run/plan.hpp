@@ -30,7 +30,8 @@ struct RunOverrides {
     std::optional<IntegrationMethod> method;
     std::optional<double> rtol, atol, max_step;  // each positive and finite
     std::optional<IntegratorSettings::Rk4Stability> rk4_stability;
-    CaseOutputs outputs;  // a non-empty path wins over the case file's
+    std::optional<long> max_evaluations;  // > 0
+    CaseOutputs outputs;                  // a non-empty path wins over the case file's
 };
 
 struct RunPlan {

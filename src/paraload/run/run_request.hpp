@@ -29,6 +29,7 @@ struct CaseIntegration {
     std::optional<double> rtol, atol;
     std::optional<double> max_step;  // [s]
     std::optional<IntegratorSettings::Rk4Stability> rk4_stability;
+    std::optional<long> max_evaluations;  // the evaluation budget (> 0)
 };
 
 struct CaseRun {

@@ -650,6 +650,18 @@ class RunReader {
             using S = IntegratorSettings::Rk4Stability;
             in.rk4_stability = *r == "stop" ? S::stop : *r == "warn" ? S::warn : S::off;
         }
+        if (const Lookup l = find("integration.max_evaluations"); l.node != nullptr) {
+            const auto* i = l.node->as_integer();
+            if (i != nullptr && i->get() > 0) {
+                in.max_evaluations = static_cast<long>(i->get());
+            } else {
+                add(l.line, l.display,
+                    "expected a whole number of right-hand-side evaluations > 0 (such as "
+                    "100000000), found " +
+                        describe(*l.node));
+                bad("integration.max_evaluations");
+            }
+        }
     }
 
     void read_aero(AeroTables& a, const std::string& body) {
