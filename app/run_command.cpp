@@ -219,17 +219,19 @@ void print_stats(std::ostream& out, int run, const RunResult& r) {
 }
 
 // One run with its recorders: the summary and the progress always; the CSV
-// streamed into its file as the rows are made; every printed block kept
-// only when asked (the listing and the plots need them).
+// and the listing streamed into their files as the rows are made; every
+// printed block kept only when asked (the plots need them).
 RunResult run_recorded(const Model& model, int run_number, const IntegratorSettings& integrator,
                        SummaryRecorder& summary, Progress& progress, std::ostream* csv,
-                       bool keep_blocks) {
+                       std::ostream* listing, bool keep_blocks) {
     const StepObserver observer = progress.observer();
     std::optional<CsvRecorder> csv_rows;
+    std::optional<ListingRecorder> listing_pages;
     RunOutputs outputs;
     outputs.observer = &observer;
     outputs.recorders.push_back(&summary);
     if (csv) outputs.recorders.push_back(&csv_rows.emplace(model, *csv, run_number));
+    if (listing) outputs.recorders.push_back(&listing_pages.emplace(model, *listing));
     outputs.keep_blocks = keep_blocks;
     return run_case(model, run_number, integrator, outputs);
 }
@@ -247,11 +249,12 @@ RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const Run
     SummaryRecorder recorder(model);
     progress.begin_run(run_number, model.input.run.end_time);
     const auto start = std::chrono::steady_clock::now();
-    // Every printed block is kept only when the listing or the plots need
-    // it; otherwise the run's memory does not grow with its length.
-    const bool keep_blocks = out.listing.has_value() || !plan.outputs.plots.empty();
-    const RunResult result = run_recorded(model, run_number, integrator, recorder, progress,
-                                          out.csv ? &out.csv->stream() : nullptr, keep_blocks);
+    // Every printed block is kept only when the plots need it; otherwise the
+    // run's memory does not grow with its length (the listing streams).
+    const bool keep_blocks = !plan.outputs.plots.empty();
+    const RunResult result = run_recorded(
+        model, run_number, integrator, recorder, progress, out.csv ? &out.csv->stream() : nullptr,
+        out.listing ? &out.listing->stream() : nullptr, keep_blocks);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.finish();
@@ -259,8 +262,6 @@ RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const Run
     outcome.end_time = outcome.summary.end_time;
     outcome.interrupted = result.end_reason == EndReason::interrupted;
 
-    if (out.listing)
-        write_listing(out.listing->stream(), model.input, result, model.options.equations);
     if (!a.quiet) print_summary(std::cerr, outcome.summary);
     if (a.stats) print_stats(std::cerr, run_number, result);
     report_warnings(std::cerr, job.name, run_number, result.diagnostics);

@@ -6,11 +6,14 @@
 // content, `-`, refused tolerances). README, "Running" and "Exit codes".
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -289,8 +292,19 @@ TEST_F(Interrupt, SigintStopsTheRunSaysWhereAndKeepsThePartialFiles) {
         EXPECT_FALSE(fs::exists(path(f))) << f;
         EXPECT_TRUE(fs::exists(path(std::string(f) + ".partial"))) << f;
     }
-    EXPECT_EQ(slurp(path("s.csv.partial")).rfind("RUN,", 0), 0u);
+    const std::string csv = slurp(path("s.csv.partial"));
+    EXPECT_EQ(csv.rfind("RUN,", 0), 0u);
     EXPECT_TRUE(files_with(".tmp").empty());
+    // The listing, streamed, holds a block for each CSV row computed (one
+    // E10.4 field, the DENSITY, in each block), then the stop's warning.
+    const std::string listing = slurp(path("s.lst.partial"));
+    const std::regex density("[0-9]\\.[0-9]{4}E[ +-][0-9]{2}");
+    const auto blocks = std::distance(std::sregex_iterator(listing.begin(), listing.end(), density),
+                                      std::sregex_iterator());
+    const auto rows = std::count(csv.begin(), csv.end(), '\n') - 1;
+    EXPECT_GE(blocks, 1);
+    EXPECT_EQ(blocks, rows);
+    EXPECT_NE(listing.find("  WARNING: the run was stopped by request at T = "), std::string::npos);
 }
 
 TEST_F(Interrupt, ProgressWithoutATerminalThenSigterm) {

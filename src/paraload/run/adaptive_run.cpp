@@ -521,6 +521,7 @@ void AdaptiveRun<Stepper>::run() {
     st.method = std::is_same_v<Stepper, Ros34pw2Stepper> ? IntegrationMethod::ros34pw2
                                                          : IntegrationMethod::dopri5;
     result_.geometry = initial_geometry_report(m_);
+    sink_.begin();
     t_ = rc_.start_time;
     x_ = pack(initial_state(m_));
     if (rcs_active_) {

@@ -130,6 +130,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     result.run_number = run_number;
     RowSink sink(m, result, outputs);
     result.geometry = initial_geometry_report(m);
+    sink.begin();
     RunDiagnostics diag(result, m);
     Sequence seq(m);
 

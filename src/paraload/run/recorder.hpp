@@ -1,12 +1,13 @@
 // What a run emits, and who records it: the caller chooses the recorders
-// (the summary only, a time series, the CSV streaming to a file, ...) and
-// whether the run keeps every printed block in RunResult::blocks (for the
-// listing and the plots, which lay the whole run out at the end).
+// (the summary only, a time series, the CSV or the listing streaming to a
+// file, ...) and whether the run keeps every printed block in
+// RunResult::blocks (for the plots, which lay the whole run out at the end).
 //
 //   SummaryRecorder summary(model);                // io-free, constant memory
 //   CsvRecorder csv(model, out);                   // io/output/csv_writer.hpp
+//   ListingRecorder listing(model, lst);           // io/output/listing_writer.hpp
 //   RunOutputs outputs;
-//   outputs.recorders = {&summary, &csv};
+//   outputs.recorders = {&summary, &csv, &listing};
 //   outputs.keep_blocks = false;                   // no PrintRecord kept
 //   const RunResult r = run_case(model, 1, settings, outputs);
 //
@@ -28,6 +29,11 @@ struct StepObserver;
 class Recorder {
   public:
     virtual ~Recorder() = default;
+    // The run starts: `live` is the result the run fills as it goes, its
+    // initial geometry set, its diagnostics and events appended as they
+    // happen (a recorder may read them at each later call). `live` is valid
+    // until the last row(); end() gets the finished result instead.
+    virtual void begin(const RunResult& /*live*/) {}
     // Each accepted state: the start of every step, the states on both
     // sides of a located event, the end of the run.
     virtual void step(double /*t*/, const State&, const Evaluation&) {}

@@ -22,6 +22,11 @@ class RowSink {
         }
     }
 
+    // After the result's initial geometry is set, before the first row.
+    void begin() {
+        for (Recorder* rec : o_.recorders) rec->begin(r_);
+    }
+
     void step(double t, const State& s, const Evaluation& e) {
         if (o_.observer && o_.observer->on_step) o_.observer->on_step(t, s, e);
         for (Recorder* rec : o_.recorders) rec->step(t, s, e);

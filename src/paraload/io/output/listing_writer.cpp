@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "paraload/io/output/fortran_format.hpp"
+#include "paraload/run/print_record_builder.hpp"
 
 namespace paraload {
 namespace {
@@ -407,6 +409,91 @@ void write_listing(std::ostream& out, const Case& c, const RunResult& result,
     write_input_echo(p, c, equations);
     write_aero_pages(p, c);
     write_blocks(p, result);
+}
+
+ListingRecorder::ListingRecorder(const Model& model, std::ostream& out)
+    : model_(model), out_(out) {}
+
+void ListingRecorder::begin(const RunResult& live) {
+    live_ = &live;
+    Printer p(out_);
+    write_geometry_page(p, model_.input, live.geometry);
+    write_input_echo(p, model_.input, model_.options.equations);
+    write_aero_pages(p, model_.input);
+    write_block_heading(p);
+}
+
+// The diagnostics and events the run added since the last look: a
+// diagnostic knows its place (blocks_before), an event waits for the first
+// block after its time.
+void ListingRecorder::collect(const RunResult& r) {
+    for (; diagnostics_seen_ < r.diagnostics.size(); ++diagnostics_seen_) {
+        const Diagnostic& d = r.diagnostics[diagnostics_seen_];
+        pending_.push_back({d.blocks_before, d.time, diagnostics_seen_, d});
+    }
+    for (; events_seen_ < r.events.size(); ++events_seen_) {
+        const Event& e = r.events[events_seen_];
+        pending_.push_back({-1, e.time, events_seen_, e});
+    }
+}
+
+// Events before `before_time` (the next block's) follow the blocks written:
+// the drivers add each event before the first block after its time.
+void ListingRecorder::place_events(double before_time) {
+    for (Note& n : pending_)
+        if (n.blocks_before < 0 && n.time < before_time) n.blocks_before = written_;
+}
+
+// The notes placed after at most `printed` blocks, in write_listing's order.
+void ListingRecorder::write_notes_up_to(long printed) {
+    const auto placed = [printed](const Note& n) {
+        return n.blocks_before >= 0 && n.blocks_before <= printed;
+    };
+    std::vector<Note> ready;
+    std::vector<Note> rest;
+    for (Note& n : pending_) (placed(n) ? ready : rest).push_back(std::move(n));
+    pending_ = std::move(rest);
+    std::sort(ready.begin(), ready.end(), [](const Note& a, const Note& b) {
+        if (a.blocks_before != b.blocks_before) return a.blocks_before < b.blocks_before;
+        if (a.time != b.time) return a.time < b.time;
+        if (a.what.index() != b.what.index()) return a.what.index() < b.what.index();
+        return a.index < b.index;
+    });
+    Printer p(out_);
+    for (const Note& n : ready) {
+        if (const auto* d = std::get_if<Diagnostic>(&n.what)) {
+            write_diagnostic(p, *d);
+        } else {
+            write_event(p, std::get<Event>(n.what));
+        }
+    }
+}
+
+void ListingRecorder::row(double t, const State& s, const Evaluation& e, bool final) {
+    if (live_) collect(*live_);
+    place_events(t);
+    write_notes_up_to(written_);
+    Printer p(out_);
+    if (final) {
+        // Not counted by JJJ: it follows the message on the same page.
+        write_run_end(p);
+    } else {
+        if (on_page_ == kBlocksPerPage) {
+            write_block_heading(p);
+            on_page_ = 0;
+        }
+        ++on_page_;
+    }
+    write_block(p, build_print_record(model_, t, s, e));
+    ++written_;
+}
+
+void ListingRecorder::end(const RunResult& result) {
+    if (!live_) begin(result);  // a run that never began (none in the drivers)
+    live_ = nullptr;            // the run's own result may be gone: `result` holds it all
+    collect(result);
+    place_events(std::numeric_limits<double>::infinity());
+    write_notes_up_to(std::numeric_limits<long>::max());
 }
 
 }  // namespace paraload

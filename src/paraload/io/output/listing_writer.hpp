@@ -26,9 +26,13 @@
 
 #include <ostream>
 #include <string_view>
+#include <variant>
+#include <vector>
 
 #include "paraload/case.hpp"
+#include "paraload/dynamics/model.hpp"
 #include "paraload/model_options.hpp"
+#include "paraload/run/recorder.hpp"
 #include "paraload/run/run_result.hpp"
 
 namespace paraload {
@@ -39,7 +43,45 @@ namespace paraload {
 // line); "ATMOSPHERE" under the manual's.
 std::string_view listing_vehicle_label(EquationSet equations);
 
+// The listing of a finished run, from RunResult::blocks (kept by the run).
 void write_listing(std::ostream& out, const Case& c, const RunResult& result,
                    EquationSet equations = EquationSet::listing_1973);
+
+// The same listing streamed as the run makes it (a Recorder: run_case with
+// RunOutputs::keep_blocks off holds no block): the pages before the blocks
+// at begin(), each block as its row is made, each diagnostic and event line
+// as soon as the next block shows its place, the rest at end(). What it
+// writes is byte for byte what write_listing writes for the same run.
+class ListingRecorder : public Recorder {
+  public:
+    // `model` and `out` must outlive the recorder.
+    ListingRecorder(const Model& model, std::ostream& out);
+
+    void begin(const RunResult& live) override;
+    void row(double t, const State& s, const Evaluation& e, bool final) override;
+    void end(const RunResult& result) override;
+
+  private:
+    // A diagnostic or event line waiting for its place in the listing.
+    struct Note {
+        long blocks_before;  // -1: an event whose next block is not made yet
+        double time;
+        std::size_t index;  // in RunResult::diagnostics or ::events
+        // Diagnostics before events at equal time, as write_listing orders them.
+        std::variant<Diagnostic, Event> what;
+    };
+    void collect(const RunResult& r);
+    void place_events(double before_time);
+    void write_notes_up_to(long printed);
+
+    const Model& model_;
+    std::ostream& out_;
+    const RunResult* live_ = nullptr;
+    std::size_t diagnostics_seen_ = 0;
+    std::size_t events_seen_ = 0;
+    std::vector<Note> pending_;
+    long written_ = 0;  // blocks written
+    int on_page_ = 0;   // regular blocks under the current heading
+};
 
 }  // namespace paraload
