@@ -912,6 +912,8 @@ class FileReader {
             const std::string key(k.str());
             const std::string p = path.empty() ? key : path + "." + key;
             if (path.empty() && prefix.empty() && key == "runs") continue;
+            // A study's table (study/dispersions.hpp reads it); a run ignores it.
+            if (path.empty() && prefix.empty() && key == "dispersions") continue;
             if (path.empty() && !prefix.empty() && (key == "runs" || key == "outputs")) {
                 add(static_cast<int>(k.source().begin.line), prefix + key,
                     "expected a key that a run may override, found \"" + key + "\" (" +
