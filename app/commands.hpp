@@ -2,6 +2,8 @@
 // process exit status (README, "Exit codes").
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,5 +64,16 @@ struct ReportArgs {
     bool quiet = false;
 };
 int report_command(const ReportArgs& args);
+
+struct DisperseArgs {
+    std::string input;   // the case file with its [dispersions] table
+    std::string output;  // the study database
+    std::uint64_t cases = 0;
+    std::optional<std::uint64_t> seed;  // else the table's, else 1
+    unsigned threads = 1;
+    std::string sampling;  // "mc", "lhs"; else the table's, else mc
+    bool quiet = false;
+};
+int disperse_command(const DisperseArgs& args);
 
 }  // namespace paraload::app

@@ -170,6 +170,24 @@ int main(int argc, char** argv) {
                            "How many worst cases (default 10)");
     report_cmd->add_flag("-q,--quiet", report.quiet, "Do not list the files written");
 
+    DisperseArgs disperse;
+    CLI::App* disperse_cmd = app.add_subcommand(
+        "disperse", "A dispersion study of a case file's [dispersions] table into a database");
+    disperse_cmd->add_option("CASE", disperse.input, "A case file with a [dispersions] table")
+        ->required()
+        ->check(CLI::ExistingFile);
+    disperse_cmd->add_option("-n,--cases", disperse.cases, "How many cases")
+        ->required()
+        ->check(CLI::PositiveNumber);
+    disperse_cmd->add_option("--seed", disperse.seed, "The seed (default: the table's, else 1)");
+    disperse_cmd->add_option("--threads", disperse.threads, "Threads (default 1)")
+        ->check(CLI::Range(1u, 1024u));
+    disperse_cmd
+        ->add_option("--sampling", disperse.sampling, "mc or lhs (default: the table's, else mc)")
+        ->check(CLI::IsMember({"mc", "lhs"}));
+    disperse_cmd->add_option("-o,--output", disperse.output, "The study database")->required();
+    disperse_cmd->add_flag("-q,--quiet", disperse.quiet, "No progress");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -181,15 +199,17 @@ int main(int argc, char** argv) {
         if (*convert_cmd) return convert_command(convert);
         if (*schema_cmd) return schema_command(schema);
         if (*report_cmd) return report_command(report);
+        if (*disperse_cmd) return disperse_command(disperse);
         return plot_command(plot);
     } catch (const paraload::InputError& e) {
         std::cerr << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::invalid_argument& e) {
         // A plan that cannot run, an output over an input.
-        std::cerr << (*run_cmd       ? "paraload run: "
-                      : *convert_cmd ? "paraload convert: "
-                                     : "paraload plot: ")
+        std::cerr << (*run_cmd        ? "paraload run: "
+                      : *disperse_cmd ? "paraload disperse: "
+                      : *convert_cmd  ? "paraload convert: "
+                                      : "paraload plot: ")
                   << e.what() << '\n';
         return kExitUsage;
     } catch (const OutputError& e) {

@@ -1,0 +1,82 @@
+// paraload disperse as a command: the study does not depend on the thread
+// count, a re-run completes it without changing it, another study on the
+// same database is refused, and paraload report reads it.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "paraload/study/case_runner.hpp"
+#include "paraload/study/study_store.hpp"
+
+using namespace paraload::study;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string example = std::string(PARALOAD_TEST_DATA) + "/../examples/sample_dispersion.toml";
+
+int run_paraload(const std::string& arguments) {
+    const std::string command = std::string(PARALOAD_EXECUTABLE) + " " + arguments;
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Folder {
+    fs::path path =
+        fs::temp_directory_path() /
+        ("paraload_disperse_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    Folder() {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~Folder() { fs::remove_all(path); }
+    std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+}  // namespace
+
+TEST(DisperseCommand, TwoThreadsGiveTheOneThreadStudyRowForRow) {
+    Folder dir;
+    const std::string one = dir / "one.db", two = dir / "two.db";
+    ASSERT_EQ(run_paraload("disperse " + example + " -n 40 --threads 1 -q -o " + one), 0);
+    ASSERT_EQ(run_paraload("disperse " + example + " -n 40 --threads 2 -q -o " + two), 0);
+    const auto a = read_cases(one), b = read_cases(two);
+    ASSERT_EQ(a.size(), 40u);
+    ASSERT_EQ(b.size(), 40u);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].case_index, i);
+        EXPECT_EQ(a[i].status, CaseStatus::ok) << a[i].message;
+        EXPECT_TRUE(a[i].identical(b[i])) << "case " << i;
+    }
+    // The draws differ between cases, and so do the peak tensions.
+    EXPECT_NE(a[0].inputs[0], a[1].inputs[0]);
+    EXPECT_NE(a[0].outputs[0], a[1].outputs[0]);
+    const StudyInfo info = read_study_info(one);
+    EXPECT_EQ(info.outputs, case_output_names());
+    EXPECT_EQ(info.seed, 1973u);  // the table's
+    EXPECT_EQ(info.sampling, "lhs");
+
+    // The same command again: nothing to do, the rows unchanged.
+    ASSERT_EQ(run_paraload("disperse " + example + " -n 40 --threads 2 -q -o " + one), 0);
+    const auto again = read_cases(one);
+    ASSERT_EQ(again.size(), a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(again[i].identical(a[i]));
+    // Another study on the same database: refused.
+    EXPECT_EQ(run_paraload("disperse " + example + " -n 40 --seed 7 -q -o " + one + " 2>/dev/null"),
+              2);
+    EXPECT_EQ(run_paraload("disperse " + example + " -n 41 -q -o " + one + " 2>/dev/null"), 2);
+
+    ASSERT_EQ(run_paraload("report " + one + " -q -o " + (dir / "report")), 0);
+    EXPECT_TRUE(fs::exists(dir / "report/report.json"));
+    EXPECT_TRUE(fs::exists(dir / "report/report.html"));
+}
+
+TEST(DisperseCommand, ACaseFileWithoutDispersionsIsRefused) {
+    Folder dir;
+    const std::string plain = std::string(PARALOAD_TEST_DATA) + "/../examples/sample_manual.toml";
+    EXPECT_EQ(run_paraload("disperse " + plain + " -n 4 -q -o " + (dir / "s.db") + " 2>/dev/null"),
+              1);
+}
