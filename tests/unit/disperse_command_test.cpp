@@ -84,18 +84,18 @@ TEST(DisperseCommand, ACaseFileWithoutDispersionsIsRefused) {
 TEST(DisperseCommand, AKilledStudyIsCompletedByTheSameCommand) {
     Folder dir;
     const std::string whole = dir / "whole.db", killed = dir / "killed.db";
-    const std::string args = " -n 600 --threads 2 -q -o ";
+    const std::string args = " -n 2000 --threads 2 -q -o ";
     ASSERT_EQ(run_paraload("disperse " + example + args + whole), 0);
     // Killed with SIGKILL part of the way (wherever the kill lands, the
     // second run must complete the study to the same table).
     const std::string kill = "sh -c '" + std::string(PARALOAD_EXECUTABLE) + " disperse " + example +
-                             args + killed + " & p=$!; sleep 0.2; kill -9 $p; wait $p' 2>/dev/null";
+                             args + killed + " & p=$!; sleep 0.8; kill -9 $p; wait $p' 2>/dev/null";
     std::system(kill.c_str());
     const std::uint64_t before = committed_case_count(killed);
     ASSERT_EQ(run_paraload("disperse " + example + args + killed), 0);
     const auto a = read_cases(whole), b = read_cases(killed);
-    ASSERT_EQ(a.size(), 600u);
-    ASSERT_EQ(b.size(), 600u);
+    ASSERT_EQ(a.size(), 2000u);
+    ASSERT_EQ(b.size(), 2000u);
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].identical(b[i])) << "case " << i;
     RecordProperty("committed_before_rerun", static_cast<int>(before));
 }
