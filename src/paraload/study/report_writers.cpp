@@ -1,14 +1,13 @@
 #include "paraload/study/report_writers.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include "paraload/io/output/plots.hpp"
 
 namespace paraload::study {
 
@@ -62,17 +61,6 @@ std::string gp_quote(std::string_view s) {
     return out + "'";
 }
 
-std::string sh_quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) {
-        if (c == '\'')
-            out += "'\\''";
-        else
-            out += c;
-    }
-    return out + "'";
-}
-
 // A file name from an output's name: letters, digits, '_', '-', '.' kept.
 std::string file_safe(std::string_view name) {
     std::string out;
@@ -105,26 +93,6 @@ std::string read_file(const fs::path& path) {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
-}
-
-void run_gnuplot(const std::string& gnuplot, const fs::path& dir, const std::string& script) {
-    const std::string command = "cd " + sh_quote(dir.string()) + " && " + sh_quote(gnuplot) + " " +
-                                sh_quote(script) + " 2>&1";
-    std::fflush(nullptr);
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) throw ReportWriteError("cannot start gnuplot (" + gnuplot + "): popen failed");
-    std::string output;
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-    const int status = pclose(pipe);
-    if (status == -1) throw ReportWriteError("cannot run gnuplot (" + gnuplot + ")");
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (code == 127)
-        throw ReportWriteError("gnuplot not found: cannot run '" + gnuplot +
-                               "' (install gnuplot, e.g. the Debian package gnuplot-nox)");
-    if (code != 0)
-        throw ReportWriteError("gnuplot failed (exit status " + std::to_string(code) + ") on " +
-                               (dir / script).string() + (output.empty() ? "" : ":\n" + output));
 }
 
 // gnuplot's SVG as an element to inline: the XML declaration and DOCTYPE
@@ -556,7 +524,11 @@ std::vector<std::string> write_report(const StudyReport& r, const fs::path& dir,
             if (r.outputs[j].summary.count == 0) continue;
             const std::string script = stem_of(j, r.outputs[j].name) + ".gp";
             write_file(fig_dir / script, figure_script(r, j));
-            run_gnuplot(gnuplot, fig_dir, script);
+            try {
+                run_gnuplot(gnuplot, fig_dir, script);  // io/output/plots.hpp: no shell
+            } catch (const PlotError& e) {
+                throw ReportWriteError(e.what());
+            }
         }
         std::vector<std::string> svgs;
         for (std::size_t f = 0; f < figures.size(); ++f) {

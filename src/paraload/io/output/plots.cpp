@@ -175,20 +175,19 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
     return s;
 }
 
-// Runs gnuplot on the script in `dir` directly, without a shell, so that no
-// file or directory name is ever read as shell syntax; what it prints (stdout
-// and stderr) goes into the error message.
-void run_gnuplot(const PlotOptions& o, const fs::path& dir, const std::string& script_name) {
+}  // namespace
+
+void run_gnuplot(const std::string& gnuplot, const fs::path& dir, const std::string& script_name) {
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0)
-        throw PlotError("cannot run gnuplot (" + o.gnuplot + "): " + std::strerror(errno));
+        throw PlotError("cannot run gnuplot (" + gnuplot + "): " + std::strerror(errno));
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
     posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
-    std::string program = o.gnuplot, argument = script_name;
+    std::string program = gnuplot, argument = script_name;
     char* argv[] = {program.data(), argument.data(), nullptr};
     pid_t pid = 0;
     const int error = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
@@ -197,9 +196,9 @@ void run_gnuplot(const PlotOptions& o, const fs::path& dir, const std::string& s
     if (error != 0) {
         ::close(fds[0]);
         if (error == ENOENT)
-            throw PlotError("gnuplot not found: cannot run '" + o.gnuplot +
+            throw PlotError("gnuplot not found: cannot run '" + gnuplot +
                             "' (install gnuplot, e.g. the Debian package gnuplot-nox)");
-        throw PlotError("cannot run gnuplot (" + o.gnuplot + "): " + std::strerror(error));
+        throw PlotError("cannot run gnuplot (" + gnuplot + "): " + std::strerror(error));
     }
     std::string output;
     char buffer[512];
@@ -215,14 +214,12 @@ void run_gnuplot(const PlotOptions& o, const fs::path& dir, const std::string& s
     int status = 0;
     while (::waitpid(pid, &status, 0) == -1)
         if (errno != EINTR)
-            throw PlotError("cannot run gnuplot (" + o.gnuplot + "): " + std::strerror(errno));
+            throw PlotError("cannot run gnuplot (" + gnuplot + "): " + std::strerror(errno));
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code != 0)
         throw PlotError("gnuplot failed (exit status " + std::to_string(code) + ") on " +
                         (dir / script_name).string() + (output.empty() ? "" : ":\n" + output));
 }
-
-}  // namespace
 
 // Text from an input (a HEADER card, a case file's header, a CSV's file
 // name) made safe to draw: valid UTF-8 (a byte that is not becomes U+FFFD)
@@ -412,7 +409,7 @@ std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
         written.push_back((root / gp).string());
         // So that an image left by an earlier run cannot pass for this one's.
         for (const char* ext : {".svg", ".png"}) fs::remove(root / (f.stem + ext), ec);
-        run_gnuplot(o, root, gp);
+        run_gnuplot(o.gnuplot, root, gp);
         for (const char* ext : {".svg", ".png"}) {
             const fs::path image = root / (f.stem + ext);
             if (!fs::exists(image) || fs::file_size(image) == 0)

@@ -21,6 +21,7 @@
 // "|cmd" into one.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -81,6 +82,12 @@ class PlotError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
+
+// Runs `program` (gnuplot, looked up on PATH) on the script `script_name` in
+// `dir`, without a shell, so that no file or directory name is ever read as
+// shell syntax. Throws PlotError (not found, failed; with what it printed).
+void run_gnuplot(const std::string& program, const std::filesystem::path& dir,
+                 const std::string& script_name);
 
 // Writes the data, the scripts and the images of one run in `dir` (created
 // if missing); returns the paths written (data, scripts, images). Throws
