@@ -13,26 +13,16 @@
 
 #include "paraload/study/random_stream.hpp"
 #include "paraload/study/study_store.hpp"
+#include "study_temp_dir.hpp"
 
 using namespace paraload::study;
 namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
-  public:
-    TempDir() {
-        const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = fs::temp_directory_path() /
-                ("paraload_study_" + std::to_string(getpid()) + "_" + test->name());
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() { fs::remove_all(path_); }
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-  private:
-    fs::path path_;
+// Each test's own folder (study_temp_dir.hpp).
+struct TempDir : StudyTempDir {
+    TempDir() : StudyTempDir("paraload_study") {}
 };
 
 StudyInfo study(std::uint64_t n) {
