@@ -68,9 +68,12 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 # toml++ is used header-only (its .inl files compiled into the one reader
 # that includes it): the command line then needs no C++ shared library.
-find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
+# The headers are a patched copy (cmake/patched_toml.cmake: toml++ 3.3's
+# undefined behaviour on some non-ASCII characters).
+include(cmake/patched_toml.cmake)
+paraload_patched_toml(PARALOAD_TOML_INCLUDE_DIR)
 add_library(paraload_toml INTERFACE)
-target_include_directories(paraload_toml SYSTEM INTERFACE ${TOMLPLUSPLUS_INCLUDE_DIR})
+target_include_directories(paraload_toml SYSTEM BEFORE INTERFACE ${PARALOAD_TOML_INCLUDE_DIR})
 target_compile_definitions(paraload_toml INTERFACE TOML_HEADER_ONLY=1)
 find_package(nlohmann_json REQUIRED)
 include(GNUInstallDirs)

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 #include "paraload/study/case_runner.hpp"
 #include "paraload/study/study_store.hpp"
 
@@ -24,10 +26,9 @@ int run_paraload(const std::string& arguments) {
 }
 
 struct Folder {
-    fs::path path =
-        fs::temp_directory_path() /
-        ("paraload_disperse_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::path path = fs::temp_directory_path() /
+                    ("paraload_disperse_" + std::to_string(::getpid()) + "_" +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
     Folder() {
         fs::remove_all(path);
         fs::create_directories(path);

@@ -49,7 +49,9 @@ const Sample& sample() {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("paraload_" + name);
+    // The process id too: test runs of other build trees may run at once.
+    const fs::path dir =
+        fs::path(::testing::TempDir()) / ("paraload_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     return dir;
 }

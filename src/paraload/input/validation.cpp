@@ -93,27 +93,7 @@ class Checker {
 
     // Breakpoints of a table: at least one, finite, strictly increasing, in range.
     bool abscissae(const InputRow& row, const std::vector<double>& x) {
-        const Name name = name_of(row, by_path_);
-        if (x.empty()) {
-            add(name.base, "expected at least one point, found none");
-            return false;
-        }
-        const double scale = row.angular() ? kDegPerRad : 1.0;
-        bool ok = true;
-        for (std::size_t i = 0; i < x.size(); ++i) {
-            if (!std::isfinite(x[i])) {
-                add(name.at(i), "expected a finite number, found " + fmt(x[i] * scale));
-                ok = false;
-            } else if (i > 0 && std::isfinite(x[i - 1]) && !(x[i] > x[i - 1])) {
-                add(name.at(i), "expected abscissae in increasing order, found " +
-                                    fmt(x[i] * scale) + " after " + name.at(i - 1) + " = " +
-                                    fmt(x[i - 1] * scale));
-                ok = false;
-            } else if (!in_range(row, name.at(i), x[i])) {
-                ok = false;
-            }
-        }
-        return ok;
+        return increasing(row, x, row.angular() ? kDegPerRad : 1.0, true);
     }
 
     // Values of a table: each finite, of the row's sign and in its range.
@@ -136,7 +116,7 @@ class Checker {
 
     // The Mach numbers of a body's tables: ≥ 0, increasing, in range.
     bool mach(const InputRow& row, const std::vector<double>& m) {
-        if (!abscissae_order(row, m)) return false;
+        if (!increasing(row, m)) return false;
         const Name name = name_of(row, by_path_);
         bool ok = true;
         for (std::size_t i = 0; i < m.size(); ++i) {
@@ -152,7 +132,7 @@ class Checker {
 
     // The angles of attack of a body's tables: increasing, in [0, 180] degrees.
     bool alpha(const InputRow& row, const std::vector<double>& a) {
-        if (!abscissae_order(row, a, kDegPerRad)) return false;
+        if (!increasing(row, a, kDegPerRad)) return false;
         const Name name = name_of(row, by_path_);
         bool ok = true;
         for (std::size_t j = 0; j < a.size(); ++j) {
@@ -250,7 +230,11 @@ class Checker {
     }
 
   private:
-    bool abscissae_order(const InputRow& row, const std::vector<double>& x, double scale = 1) {
+    // At least one point, each finite and above the one before; each in the
+    // row's range too when asked (the Mach and angle checks test their own
+    // bounds after this). Problems in the order of the points.
+    bool increasing(const InputRow& row, const std::vector<double>& x, double scale = 1,
+                    bool in_row_range = false) {
         const Name name = name_of(row, by_path_);
         if (x.empty()) {
             add(name.base, "expected at least one point, found none");
@@ -265,6 +249,8 @@ class Checker {
                 add(name.at(i), "expected abscissae in increasing order, found " +
                                     fmt(x[i] * scale) + " after " + name.at(i - 1) + " = " +
                                     fmt(x[i - 1] * scale));
+                ok = false;
+            } else if (in_row_range && !in_range(row, name.at(i), x[i])) {
                 ok = false;
             }
         }

@@ -1016,11 +1016,13 @@ class FileReader {
     std::vector<std::pair<int, InputProblem>> problems_;
 };
 
-// Text that toml++ 3.3 cannot read safely (it reaches __builtin_unreachable()
-// on some non-ASCII characters: marzer/tomlplusplus#295), refused before it
-// is parsed: a non-ASCII character outside strings and comments (never valid
-// TOML there), and a line-ending backslash of a multi-line basic string
-// followed by a non-ASCII character.
+// Text refused before toml++ parses it, with a message that says what to
+// write instead: a non-ASCII character outside strings and comments (never
+// valid TOML there; usually a unit glued to a number), and a backslash of a
+// basic string followed by a non-ASCII character. These are where toml++ 3.3
+// reaches __builtin_unreachable() (marzer/tomlplusplus#295); the headers
+// paraload compiles carry upstream's fix (cmake/patched_toml.cmake), so this
+// check gives the message and is not what keeps the parse defined.
 struct TextProblem {
     int line = 0;
     std::string message;
@@ -1054,26 +1056,34 @@ std::optional<TextProblem> unsafe_text(std::string_view t) {
         return std::isalnum(static_cast<unsigned char>(p)) || p == '_' || p == '+' || p == '-' ||
                p == '.';
     };
+    const auto ends_value = [](char p) {
+        return p == ' ' || p == '\t' || p == '\r' || p == ',' || p == ']' || p == '}';
+    };
     enum class In { code, comment, basic, literal, multi_basic, multi_literal };
     In in = In::code;
+    // In a bare value once a quote has been glued to it (12.36"m²", 12.36N""m²"):
+    // toml++ reads such a value on to the next value terminator, quotes
+    // included, so no quote starts a string before that terminator.
+    bool bare_value = false;
     for (std::size_t i = 0; i < t.size(); ++i) {
         const char c = t[i];
         if (c == '\n') {
             ++line;
             line_start = i + 1;
+            bare_value = false;
             if (in == In::comment || in == In::basic || in == In::literal) in = In::code;
             continue;
         }
         const std::string_view rest = t.substr(i);
         switch (in) {
             case In::code:
+                if (ends_value(c)) bare_value = false;
                 if (c == '#') {
                     in = In::comment;
-                } else if ((c == '"' || c == '\'') && i > line_start && glued(t[i - 1])) {
-                    // A quote (or three) right after a bare value's character (12.36"m²")
-                    // does not start a string for toml++: it reads the value
-                    // on to the next terminator, quotes included, so what
-                    // follows is checked as bare text.
+                } else if ((c == '"' || c == '\'') &&
+                           (bare_value || (i > line_start && glued(t[i - 1])))) {
+                    // A quote (or three) glued to a bare value: checked as bare text.
+                    bare_value = true;
                 } else if (rest.starts_with(R"(""")")) {
                     in = In::multi_basic;
                     i += 2;
