@@ -283,18 +283,51 @@ void write_entry(std::ostream& out, const std::string& key, const Entry& e, bool
     write_line(out, key + " = " + e.value, e.comment);
 }
 
-void write_model(std::ostream& out) {
+// The [model] table: `equations` and the switches `set` gives explicitly;
+// the others as comments with the value they follow from `equations`.
+void write_model(std::ostream& out, EquationSet equations = EquationSet::listing_1973,
+                 const std::vector<std::pair<std::string, bool>>& set = {}) {
+    const std::string name(equation_set_name(equations));
     out << "\n[model]\n";
-    out << "equations = \"1973\"  # the program as listed; \"manual\": the manual's equations\n";
-    out << "# The switches (docs/deviations.md) follow `equations` unless set here; under "
-           "\"1973\":\n";
-    const ModelOptions o = ModelOptions::listing_1973();
+    out << "equations = \"" << name << "\"  # "
+        << (equations == EquationSet::listing_1973
+                ? "the program as listed; \"manual\": the manual's equations\n"
+                : "the manual's equations; \"1973\": the program as listed\n");
+    out << "# The switches (docs/deviations.md) follow `equations` unless set here; under \""
+        << name << "\":\n";
+    const ModelOptions o = ModelOptions::for_set(equations);
     for (const auto& sw : model_switches()) {
         std::string key(sw.name);
         std::replace(key.begin(), key.end(), '-', '_');
-        out << "# " << key << " = " << (o.*(sw.member) ? "true" : "false") << "  # "
+        bool value = o.*(sw.member);
+        bool given = false;
+        for (const auto& [n, v] : set)
+            if (n == sw.name) value = v, given = true;
+        out << (given ? "" : "# ") << key << " = " << (value ? "true" : "false") << "  # "
             << sw.description << "\n";
     }
+}
+
+// The [integration] table, when the run sets any of it.
+void write_integration(std::ostream& out, const CaseIntegration& in) {
+    if (!in.method && !in.rtol && !in.atol && !in.max_step && !in.rk4_stability &&
+        !in.max_evaluations)
+        return;
+    out << "\n[integration]\n";
+    if (in.method) out << "method = \"" << method_name(*in.method) << "\"\n";
+    if (in.rtol) out << "rtol = " << toml_number(*in.rtol) << "\n";
+    if (in.atol) out << "atol = " << toml_number(*in.atol) << "\n";
+    if (in.max_step) out << "max_step = " << toml_number(*in.max_step) << "  # [s]\n";
+    if (in.rk4_stability) {
+        using S = IntegratorSettings::Rk4Stability;
+        const S r = *in.rk4_stability;
+        out << "rk4_stability = \""
+            << (r == S::stop   ? "stop"
+                : r == S::warn ? "warn"
+                               : "off")
+            << "\"\n";
+    }
+    if (in.max_evaluations) out << "max_evaluations = " << *in.max_evaluations << "\n";
 }
 
 }  // namespace
@@ -330,6 +363,20 @@ std::string toml_string(const std::string& text) {
         }
     }
     return s + "\"";
+}
+
+std::string write_case_toml(const CaseRun& run, const std::string& source) {
+    std::ostringstream out;
+    out << "# paraload case file, written from " << source << ".\n"
+        << "# docs/case-format.md describes every key. Values are SI (m, kg, s, N); angles\n"
+        << "# are in degrees where the degree value reads back to the same radians.\n";
+    write_model(out, run.options.equations, run.switches);
+    write_integration(out, run.integration);
+    for (const Section& s : sections_of(run.input)) {
+        out << "\n[" << s.name << "]\n";
+        for (const Entry& e : s.entries) write_entry(out, e.key, e, true);
+    }
+    return out.str();
 }
 
 std::string convert_deck_to_toml(const Deck& deck) {

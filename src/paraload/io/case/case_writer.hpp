@@ -14,10 +14,17 @@
 #include <string>
 
 #include "paraload/io/deck/deck_reader.hpp"
+#include "paraload/run/run_request.hpp"
 
 namespace paraload {
 
 std::string convert_deck_to_toml(const Deck& deck);
+
+// One run as a case file: its [model] equations and the switches it sets,
+// its [integration] table, then every input as convert_deck_to_toml()
+// writes them, so parse_case_toml() gives the same Case, options and
+// integration back. `source` names where the run came from, in the header.
+std::string write_case_toml(const CaseRun& run, const std::string& source);
 
 // The shortest TOML number that reads back to `v` (an integer literal when
 // `v` is a whole number below 1e15; "-0.0", "inf", "-inf", "nan").
