@@ -130,8 +130,33 @@ endfunction()
 paraload_command_link(paraload)
 include(cmake/paraload_install.cmake)
 
+# The Python module (python/, docs/python.md): on when pybind11 and a
+# Python with NumPy are found. Debian's interpreter unless told
+# (-DPython3_EXECUTABLE=...): the python3-* packages are its, and a python3
+# first on the PATH (pyenv) may lack them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(paraload_python_default ON)
+else()
+  set(paraload_python_default OFF)
+endif()
+option(PARALOAD_PYTHON "Build the paraload Python module (pybind11, NumPy)" ${paraload_python_default})
+
 enable_testing()
 add_subdirectory(tests)
+if(PARALOAD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "PARALOAD_PYTHON needs pybind11 (Debian: pybind11-dev) and Python 3 "
+                        "with NumPy (python3-dev, python3-numpy)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(PARALOAD_BENCH)
   add_subdirectory(bench)

@@ -1,0 +1,61 @@
+"""paraload.Result: what a run gives back to Python."""
+
+import json
+
+
+class Result:
+    """One run's results.
+
+    ``summary``  the run's summary, as in ``paraload run --summary`` (a dict:
+                 ``peak_tension_N``, ``end_reason``, ``events``, ...)
+    ``events``   the discontinuities met, in time order (dicts: ``time_s``,
+                 ``kind``, ``description``, ``located``)
+    ``series``   a dict of NumPy arrays in SI (radians for angles), keyed by
+                 the columns' FORTRAN names (``T``, ``Z``, ``TENS``, ``THE``,
+                 ...); empty for ``record="summary"``
+    ``units``    the unit of each series column
+    """
+
+    def __init__(self, raw):
+        self._json = raw["summary_json"]
+        self.document = json.loads(self._json)
+        self.summary = self.document["runs"][0]
+        self.events = self.summary["events"]
+        self.series = raw["series"]
+        self.units = raw["units"]
+        self._listing = raw["listing"]
+
+    def summary_json(self):
+        """The summary JSON document, as ``paraload run --summary`` writes it."""
+        return self._json
+
+    def listing(self):
+        """The 1973 listing as text (needs ``run(..., listing=True)``)."""
+        if self._listing is None:
+            raise ValueError("no listing was recorded: run with listing=True")
+        return self._listing
+
+    def to_pandas(self):
+        """The series as a pandas DataFrame (one column per series column)."""
+        import pandas
+
+        self._need_series("to_pandas()")
+        return pandas.DataFrame(self.series)
+
+    def plot(self, figure=None):
+        """The users manual's Figure 10 (altitude, dynamic pressure, velocity
+        and riser tension against time) with matplotlib, the peak tension
+        marked; returns the Figure. Needs a series (``record="print"``)."""
+        from ._plot import plot_result
+
+        self._need_series("plot()")
+        return plot_result(self, figure)
+
+    def _need_series(self, what):
+        if not self.series:
+            raise ValueError(f"{what} needs a series: run with record=\"print\" or \"every_step\"")
+
+    def __repr__(self):
+        s = self.summary
+        return (f"<paraload.Result run {s['run']}: peak tension {s['peak_tension_N']:.6g} N "
+                f"at {s['peak_tension_time_s']:.6g} s, ended by {s['end_reason']}>")

@@ -1,0 +1,193 @@
+"""Runs: the summary against the command's, inputs that change results,
+series, listing, failures, and threads."""
+
+import json
+import subprocess
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+import paraload
+from conftest import SAMPLE_DECK, SAMPLE_MANUAL, SAMPLE_TOML
+
+
+def without_wall_time(run):
+    return {k: v for k, v in run.items() if k != "wall_time_s"}
+
+
+@pytest.mark.parametrize("path, options", [
+    (SAMPLE_DECK, []),
+    (SAMPLE_TOML, []),
+    (SAMPLE_MANUAL, ["--integrator", "dopri5", "--rtol", "1e-7"]),
+])
+def test_summary_equals_the_commands(command, tmp_path, path, options):
+    out = tmp_path / "summary.json"
+    subprocess.run([command, "run", path, "--summary", str(out), "--quiet", *options],
+                   check=True)
+    expected = json.loads(out.read_text())
+    kwargs = {}
+    if options:
+        kwargs = {"integrator": options[1], "rtol": float(options[3])}
+    result = paraload.run(paraload.load(path), **kwargs)
+    # Bit for bit: the JSON numbers read back to the same doubles.
+    assert result.summary["peak_tension_N"] == expected["runs"][0]["peak_tension_N"]
+    assert without_wall_time(result.summary) == without_wall_time(expected["runs"][0])
+    assert {k: v for k, v in result.document.items() if k != "runs"} == \
+        {k: v for k, v in expected.items() if k != "runs"}
+    assert result.events == expected["runs"][0]["events"] and result.events
+
+
+def test_a_heavier_decelerator_changes_the_peak_tension():
+    case = paraload.load(SAMPLE_DECK)
+    base = paraload.run(case).summary["peak_tension_N"]
+    case["decelerator.mass"] = case["decelerator.mass"] * 1.5
+    heavier = paraload.run(case).summary["peak_tension_N"]
+    assert heavier != base
+    case.scale("riser.spring_constant.stiffness", 2.0)
+    stiffer = paraload.run(case).summary["peak_tension_N"]
+    assert stiffer != heavier
+
+
+def test_overrides_reach_the_run():
+    case = paraload.load(SAMPLE_TOML)
+    manual = paraload.run(case, equations="manual")
+    assert manual.document["equations"] == "manual"
+    assert paraload.run(case).document["equations"] == "1973"
+    switched = paraload.run(case, switches={"legacy-constants": False})
+    assert switched.summary["peak_tension_N"] != paraload.run(case).summary["peak_tension_N"]
+    with pytest.raises(ValueError, match="integrator"):
+        paraload.run(case, integrator="euler")
+    with pytest.raises(ValueError, match="rtol"):
+        paraload.run(case, rtol=-1.0)
+    with pytest.raises(ValueError, match="record"):
+        paraload.run(case, record="all")
+
+
+def test_print_series_match_the_summary_and_the_csv(command, tmp_path):
+    csv = tmp_path / "run.csv"
+    subprocess.run([command, "run", SAMPLE_DECK, "--csv", str(csv), "--quiet"], check=True)
+    import pandas
+    table = pandas.read_csv(csv)
+    table.columns = [c.split(" [")[0] for c in table.columns]  # "TENS [N]" -> "TENS"
+    result = paraload.run(paraload.load(SAMPLE_DECK), record="print")
+    s = result.series
+    assert set(result.units) == set(s) and result.units["TENS"] == "N"
+    assert len(s["T"]) == len(table)
+    np.testing.assert_allclose(s["T"], table["T"], rtol=1e-12)
+    np.testing.assert_allclose(s["TENS"], table["TENS"], rtol=1e-9)
+    # Radians here; the CSV's degrees under the 1973 equations use the
+    # listing's 57.2958 deg/rad.
+    np.testing.assert_allclose(s["THE"] * 57.2958, table["THEDEG"], rtol=1e-9, atol=1e-9)
+    frame = result.to_pandas()
+    assert list(frame.columns) == list(s) and len(frame) == len(table)
+
+
+def test_every_step_series_holds_the_peak():
+    result = paraload.run(paraload.load(SAMPLE_DECK), record="every_step")
+    tension = result.series["TENS"]
+    assert len(tension) == result.summary["observed_states"]
+    assert tension.max() == result.summary["peak_tension_N"]
+    i = int(tension.argmax())
+    assert result.series["T"][i] == result.summary["peak_tension_time_s"]
+    assert np.all(np.diff(result.series["T"]) >= 0)
+
+
+def test_summary_run_keeps_no_series_and_listing_on_request(command, tmp_path):
+    result = paraload.run(paraload.load(SAMPLE_DECK))
+    assert result.series == {}
+    with pytest.raises(ValueError, match="listing=True"):
+        result.listing()
+    with pytest.raises(ValueError, match="record"):
+        result.to_pandas()
+    lst = tmp_path / "run.lst"
+    subprocess.run([command, "run", SAMPLE_DECK, "--listing", str(lst), "--quiet"], check=True)
+    listed = paraload.run(paraload.load(SAMPLE_DECK), listing=True).listing()
+    assert listed == lst.read_text()
+
+
+def test_case_that_does_not_validate_raises_input_error():
+    case = paraload.load(SAMPLE_DECK)
+    # Each value is plausible alone; the columns of one table differ in length.
+    case["decelerator.inflation.area"] = case["decelerator.inflation.area"][:-1]
+    with pytest.raises(paraload.InputError) as e:
+        paraload.run(case)
+    # A deck's case names the deck and the FORTRAN field, as `paraload run` does.
+    assert e.value.problems == [SAMPLE_DECK + ":SSPI: expected 7 values (one per TTI point), "
+                                "found 6"]
+
+
+def test_numerical_failure_has_time_and_state():
+    text = open(SAMPLE_TOML).read() + "\n[integration]\nmax_evaluations = 400\n"
+    case = paraload.Case.from_toml(text, "budget.toml")
+    with pytest.raises(paraload.NumericalFailure) as e:
+        paraload.run(case)
+    f = e.value
+    assert isinstance(f, RuntimeError)
+    assert f.time > 0 and "400" in f.message
+    assert f.state["time"] <= f.time
+    assert set(f.state["forebody"]) == {"x", "z", "pitch", "x_rate", "z_rate", "pitch_rate"}
+    assert f.state["forebody"]["z"] > 0
+    assert f.result.summary["end_reason"] == "numerical_failure"
+
+
+def sweep_cases(n):
+    cases = []
+    for i in range(n):
+        c = paraload.load(SAMPLE_DECK)
+        c.scale("riser.spring_constant.stiffness", 0.6 + 0.2 * i)
+        cases.append(c)
+    return cases
+
+
+def test_threads_give_the_serial_results():
+    cases = sweep_cases(6)
+    serial = [without_wall_time(paraload.run(c, record="print").summary) for c in cases]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda c: paraload.run(c, record="print"), cases))
+    assert [without_wall_time(r.summary) for r in results] == serial
+    assert len({s["peak_tension_N"] for s in serial}) == len(cases)
+    again = paraload.run(cases[2], record="print")
+    np.testing.assert_array_equal(results[2].series["TENS"], again.series["TENS"])
+
+
+def test_a_run_releases_the_gil():
+    # While another thread is inside a long run, this thread keeps running
+    # Python: with the GIL held it could not until the run returned.
+    case = paraload.load(SAMPLE_DECK)
+    case["run.end_time"] = case["run.end_time"] * 8
+    window = {}
+
+    def worker():
+        window["start"] = time.perf_counter()
+        paraload.run(case, integrator="rk4", record="every_step")
+        window["end"] = time.perf_counter()
+
+    thread = threading.Thread(target=worker)
+    ticks = []
+    thread.start()
+    while thread.is_alive():
+        ticks.append(time.perf_counter())
+    thread.join()
+    start, end = window["start"], window["end"]
+    middle = [t for t in ticks if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
+    assert end - start > 0.01
+    assert len(middle) > 100
+
+
+def test_plot_draws_the_series():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    result = paraload.run(paraload.load(SAMPLE_DECK), record="print")
+    figure = result.plot()
+    axes = figure.get_axes()
+    assert len(axes) == 4
+    line = axes[3].get_lines()[0]
+    np.testing.assert_array_equal(line.get_xdata(), result.series["T"])
+    np.testing.assert_array_equal(line.get_ydata(), result.series["TENS"])
+    marker = axes[3].get_lines()[1]
+    assert list(marker.get_ydata()) == [result.summary["peak_tension_N"]]
+    with pytest.raises(ValueError, match="record"):
+        paraload.run(paraload.load(SAMPLE_DECK)).plot()
