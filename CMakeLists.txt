@@ -131,7 +131,7 @@ paraload_command_link(paraload)
 include(cmake/paraload_install.cmake)
 
 # The Python module (python/, docs/python.md): on when pybind11 and a
-# Python with NumPy are found. Debian's interpreter unless told
+# Python with NumPy are found, without a sanitizer. Debian's interpreter unless told
 # (-DPython3_EXECUTABLE=...): the python3-* packages are its, and a python3
 # first on the PATH (pyenv) may lack them.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -141,7 +141,9 @@ find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(pybind11_FOUND)
+# Not under the sanitizers: their runtime would have to be loaded before
+# the interpreter's (.ci/sanitize runs the suite without the module).
+if(pybind11_FOUND AND NOT PARALOAD_ANY_SANITIZER)
   set(paraload_python_default ON)
 else()
   set(paraload_python_default OFF)

@@ -42,12 +42,13 @@ set(python_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "MPLBACKEND=Agg" "PYTHON
     "PARALOAD_COMMAND=$<TARGET_FILE:paraload>" "PARALOAD_SOURCE=${PROJECT_SOURCE_DIR}")
 add_test(NAME python_module
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}")
+set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}" LABELS python)
 foreach(example run_sample sweep_stiffness)
   add_test(NAME python_example_${example}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
             ${CMAKE_CURRENT_BINARY_DIR}/example_output)
-  set_tests_properties(python_example_${example} PROPERTIES ENVIRONMENT "${python_env}")
+  set_tests_properties(python_example_${example} PROPERTIES ENVIRONMENT "${python_env}"
+                       LABELS python)
 endforeach()
 
 # `cmake --install` into a scratch prefix, then the package imported from
@@ -57,6 +58,7 @@ add_test(NAME python_installed
   COMMAND sh -c "rm -rf \"$0\" && \"$1\" --install \"$2\" --prefix \"$0\" >/dev/null && cd / && PYTHONPATH=\"$0/$3\" \"$4\" -c \"import paraload, sys; assert paraload.__file__.startswith(sys.argv[1]), paraload.__file__; print(paraload.run(paraload.load(sys.argv[2])))\" \"$0\" \"$5\""
           ${install_test} ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${PARALOAD_PYTHON_INSTALL_DIR}
           ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/sample.deck)
+set_tests_properties(python_installed PROPERTIES LABELS python)
 
 # The speed target's C++ side (bench/run_bench.cpp; docs/python.md).
 add_executable(python_run_bench bench/run_bench.cpp)

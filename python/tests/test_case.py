@@ -136,3 +136,21 @@ def test_schema_rows():
     mass = next(r for r in rows if r["path"] == "decelerator.mass")
     assert mass["unit"] == "kg" and mass["kind"] == "real" and mass["fortran"]
     assert {r["kind"] for r in rows} >= {"real", "integer", "text", "column", "table"}
+
+
+def test_integer_and_text_inputs():
+    case = paraload.load(SAMPLE_TOML)
+    rows = {r["path"]: r for r in paraload.schema()}
+    integer = next(p for p, r in rows.items() if r["kind"] == "integer")
+    assert isinstance(case[integer], int)
+    case["titles.header"] = "A TITLE FROM PYTHON"
+    assert case["titles.header"] == "A TITLE FROM PYTHON"
+    assert paraload.Case.from_toml(case.to_toml())["titles.header"] == "A TITLE FROM PYTHON"
+    assert repr(case["decelerator.mass"]).endswith(" kg")
+
+
+def test_help_has_docstrings():
+    assert "schema" in paraload.__doc__ and "paraload.run" in paraload.__doc__
+    for f in (paraload.load, paraload.run, paraload.schema, paraload.Case.to_toml,
+              paraload.Case.scale, paraload.Result.plot):
+        assert f.__doc__ and len(f.__doc__) > 20, f

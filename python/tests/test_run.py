@@ -191,3 +191,13 @@ def test_plot_draws_the_series():
     assert list(marker.get_ydata()) == [result.summary["peak_tension_N"]]
     with pytest.raises(ValueError, match="record"):
         paraload.run(paraload.load(SAMPLE_DECK)).plot()
+
+
+def test_chosen_times_record_the_first_state_at_or_after_each():
+    times = [0.5, 1.0, 2.125, 7.0]
+    result = paraload.run(paraload.load(SAMPLE_DECK), times=times)
+    t = result.series["T"]
+    assert len(t) == len(times)
+    assert np.all(t >= np.array(times)) and np.all(t - np.array(times) < 0.05)
+    with pytest.raises(ValueError, match="either record= or times="):
+        paraload.run(paraload.load(SAMPLE_DECK), record="print", times=times)
