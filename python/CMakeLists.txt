@@ -11,6 +11,10 @@ set_target_properties(paraload_python PROPERTIES
   OUTPUT_NAME _paraload
   LIBRARY_OUTPUT_DIRECTORY ${PARALOAD_PYTHON_PACKAGE})
 target_link_libraries(paraload_python PRIVATE paraload_io)
+# The libraries' symbols kept inside the module: calls among them bind
+# directly, as in the command, instead of through the PLT a shared
+# object's exported (interposable) functions need (docs/python.md, "Speed").
+target_link_options(paraload_python PRIVATE -Wl,--exclude-libs,ALL)
 
 # The package's Python files, copied (again whenever one changes).
 file(GLOB PARALOAD_PYTHON_FILES CONFIGURE_DEPENDS

@@ -16,9 +16,12 @@ path = sys.argv[1]
 n = int(sys.argv[2]) if len(sys.argv) > 2 else 50
 case = paraload.load(path)
 times = []
+result = None
 for _ in range(n):
+    del result  # the last one freed outside the timing
     start = time.perf_counter()
     result = paraload.run(case)
+    peak = result.summary["peak_tension_N"]  # a caller reads the summary
     times.append(time.perf_counter() - start)
 print(f"Python paraload.run, summary only: median {1e3 * statistics.median(times):.4f} ms "
-      f"of {n} (min {1e3 * min(times):.4f} ms); peak {result.summary['peak_tension_N']!r} N")
+      f"of {n} (min {1e3 * min(times):.4f} ms); peak {peak!r} N")

@@ -178,9 +178,12 @@ void bind_run(py::module_& m) {
             a.record = record;
             a.times = times;
             a.listing = listing;
+            // A copy taken under the GIL: another thread may set an input of
+            // `c` while this one runs without it.
+            const PyCase own = c;
             const RunOut out = [&] {
                 py::gil_scoped_release release;
-                return run_released(c, a);
+                return run_released(own, a);
             }();
             return to_python(out, listing);
         },
