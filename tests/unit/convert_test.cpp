@@ -349,5 +349,67 @@ TEST(TomlString, EscapesReadBack) {
     EXPECT_EQ(toml_string("SSPI(16)"), "\"SSPI(16)\"");
 }
 
+// write_case_toml(): a case file's run, written and read back, is the same
+// run bit for bit: every input, the equations, the switches the file sets
+// and its [integration] table.
+void expect_run_round_trip(const CaseRun& run) {
+    CaseTomlNotes notes;
+    notes.header = {"a header line", ""};
+    notes.inputs["decelerator.mass"] = {"a note on the mass"};
+    notes.inputs["decelerator.inflation.area"] = {"a note on a table"};
+    const std::string toml = write_case_toml(run, notes);
+    CaseFile f;
+    try {
+        f = parse_case_toml(toml, "written.toml");
+    } catch (const InputError& e) {
+        FAIL() << e.what() << "\n" << toml;
+    }
+    ASSERT_EQ(f.runs.size(), 1u);
+    const CaseRun& back = f.runs[0];
+    expect_same_case(back.input, run.input);
+    expect_same_options(back.options, run.options);
+    EXPECT_EQ(back.switches, run.switches);
+    const CaseIntegration &a = back.integration, &b = run.integration;
+    EXPECT_EQ(a.method, b.method);
+    EXPECT_EQ(a.rtol, b.rtol);
+    EXPECT_EQ(a.atol, b.atol);
+    EXPECT_EQ(a.max_step, b.max_step);
+    EXPECT_EQ(a.rk4_stability, b.rk4_stability);
+    EXPECT_EQ(a.max_evaluations, b.max_evaluations);
+    EXPECT_EQ(toml.rfind("# a header line\n#\n", 0), 0u) << toml;
+    EXPECT_NE(toml.find("# a note on the mass\nmass = "), std::string::npos) << toml;
+    EXPECT_NE(toml.find("# a note on a table\n"), std::string::npos) << toml;
+}
+
+TEST(WriteCaseToml, TheExamplesRunsRoundTripBitForBit) {
+    for (const char* name :
+         {"sample_manual.toml", "gusty_reefed.toml", "sample_dispersion.toml", "sample.toml"}) {
+        SCOPED_TRACE(name);
+        const CaseFile f = read_case_file(kExamples + "/" + name);
+        ASSERT_EQ(f.runs.size(), 1u);
+        expect_run_round_trip(f.runs[0]);
+    }
+    // The gusty example sets switches; the dispersion example an [integration] table.
+    EXPECT_FALSE(read_case_file(kExamples + "/gusty_reefed.toml").runs[0].switches.empty());
+}
+
+TEST(WriteCaseToml, EveryIntegrationKeyAndSwitchRoundTrips) {
+    CaseRun run = read_case_file(kExamples + "/sample_manual.toml").runs[0];
+    run.integration.method = IntegrationMethod::ros34pw2;
+    run.integration.rtol = 1.0 / 3e4;
+    run.integration.atol = 2.5e-5;
+    run.integration.max_step = 0.1;
+    run.integration.rk4_stability = IntegratorSettings::Rk4Stability::warn;
+    run.integration.max_evaluations = 123456789;
+    run.switches = {{"rcs", false}, {"legacy-constants", true}};  // in model_switches() order
+    for (const auto& [name, value] : run.switches)
+        ASSERT_FALSE(set_switch(run.options, name, value));
+    expect_run_round_trip(run);
+    run.options = ModelOptions::listing_1973();
+    run.switches.clear();
+    run.integration = {};
+    expect_run_round_trip(run);
+}
+
 }  // namespace
 }  // namespace paraload

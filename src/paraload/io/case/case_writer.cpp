@@ -297,6 +297,49 @@ void write_model(std::ostream& out) {
     }
 }
 
+// The run's [model] table: its equations and the switches it sets; the
+// others as comments with their value under those equations.
+void write_model_of(std::ostream& out, const CaseRun& run) {
+    const std::string set(equation_set_name(run.options.equations));
+    out << "\n[model]\n";
+    out << "equations = " << toml_string(set)
+        << "  # \"1973\": the program as listed; \"manual\": the manual's equations\n";
+    const ModelOptions defaults = ModelOptions::for_set(run.options.equations);
+    for (const auto& sw : model_switches()) {
+        std::string key(sw.name);
+        std::replace(key.begin(), key.end(), '-', '_');
+        const auto set_here = std::find_if(run.switches.begin(), run.switches.end(),
+                                           [&](const auto& s) { return s.first == sw.name; });
+        if (set_here != run.switches.end())
+            out << key << " = " << (set_here->second ? "true" : "false") << "  # " << sw.description
+                << "\n";
+        else
+            out << "# " << key << " = " << (defaults.*(sw.member) ? "true" : "false")
+                << "  # under " << set << ": " << sw.description << "\n";
+    }
+}
+
+std::string_view stability_name(IntegratorSettings::Rk4Stability s) {
+    using S = IntegratorSettings::Rk4Stability;
+    return s == S::stop ? "stop" : s == S::warn ? "warn" : "off";
+}
+
+// What the run's [integration] table sets (nothing: no table).
+void write_integration_of(std::ostream& out, const CaseIntegration& in) {
+    if (!in.method && !in.rtol && !in.atol && !in.max_step && !in.rk4_stability &&
+        !in.max_evaluations)
+        return;
+    out << "\n[integration]\n";
+    if (in.method) out << "method = " << toml_string(std::string(method_name(*in.method))) << "\n";
+    if (in.rtol) out << "rtol = " << toml_number(*in.rtol) << "\n";
+    if (in.atol) out << "atol = " << toml_number(*in.atol) << "\n";
+    if (in.max_step) out << "max_step = " << toml_number(*in.max_step) << "  # [s]\n";
+    if (in.rk4_stability)
+        out << "rk4_stability = " << toml_string(std::string(stability_name(*in.rk4_stability)))
+            << "\n";
+    if (in.max_evaluations) out << "max_evaluations = " << *in.max_evaluations << "\n";
+}
+
 }  // namespace
 
 std::string toml_number(double v) {
@@ -368,6 +411,23 @@ std::string convert_deck_to_toml(const Deck& deck) {
                 if (e.value == first.value && e.unit == first.unit) continue;
                 write_entry(out, mine[i].name + "." + e.key, e, false);
             }
+        }
+    }
+    return out.str();
+}
+
+std::string write_case_toml(const CaseRun& run, const CaseTomlNotes& notes) {
+    std::ostringstream out;
+    for (const std::string& line : notes.header) out << (line.empty() ? "#" : "# " + line) << "\n";
+    write_model_of(out, run);
+    write_integration_of(out, run.integration);
+    for (const Section& s : sections_of(run.input)) {
+        out << "\n[" << s.name << "]\n";
+        for (const Entry& e : s.entries) {
+            const auto note = notes.inputs.find(s.name + "." + e.key);
+            if (note != notes.inputs.end())
+                for (const std::string& line : note->second) out << "# " << line << "\n";
+            write_entry(out, e.key, e, true);
         }
     }
     return out.str();

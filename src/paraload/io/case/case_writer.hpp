@@ -11,13 +11,30 @@
 // giving what differs from run 1.
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "paraload/io/deck/deck_reader.hpp"
+#include "paraload/run/run_request.hpp"
 
 namespace paraload {
 
 std::string convert_deck_to_toml(const Deck& deck);
+
+// Comments for write_case_toml(): lines (without "# ") at the top of the
+// file, and lines above the key of an input, by its schema path.
+struct CaseTomlNotes {
+    std::vector<std::string> header;
+    std::map<std::string, std::vector<std::string>, std::less<>> inputs;
+};
+
+// One run as a complete case file: [model] (its equations and the switches
+// the run sets), [integration] (what the run sets), then every input of the
+// schema as convert_deck_to_toml() writes it, so parse_case_toml() of the
+// text gives back the run's case and plan bit for bit (its outputs are not
+// written).
+std::string write_case_toml(const CaseRun& run, const CaseTomlNotes& notes = {});
 
 // The shortest TOML number that reads back to `v` (an integer literal when
 // `v` is a whole number below 1e15; "-0.0", "inf", "-inf", "nan").
