@@ -344,10 +344,49 @@ StudyInfo read_study_info(const std::string& path) {
         StudyInfo info = read_info(db, path);
         sqlite3_close(db);
         return info;
+    } catch (const StudyStoreError& e) {
+        sqlite3_close(db);
+        // As the store's constructor says it: the file named.
+        const std::string what = e.what();
+        if (what.rfind(path + ":", 0) == 0) throw;
+        throw StudyStoreError(path + ": not a study database (" + what + ")");
     } catch (...) {
         sqlite3_close(db);
         throw;
     }
+}
+
+namespace {
+// The row `s` is on (SELECT * FROM cases).
+void read_row(Statement& s, const StudyInfo& info, const std::string& path, CaseRow& row) {
+    row.case_index = static_cast<std::uint64_t>(s.integer(0));
+    const auto status = status_from_name(s.text(1));
+    if (!status) throw StudyStoreError(path + ": an unknown status " + s.text(1));
+    row.status = *status;
+    row.message = s.text(2);
+    row.inputs.clear();
+    row.outputs.clear();
+    int column = 3;
+    for (std::size_t k = 0; k < info.inputs.size(); ++k) row.inputs.push_back(s.real(column++));
+    for (std::size_t k = 0; k < info.outputs.size(); ++k) row.outputs.push_back(s.real(column++));
+}
+}  // namespace
+
+std::optional<CaseRow> read_case(const std::string& path, std::uint64_t case_index) {
+    if (!std::filesystem::exists(path)) throw StudyStoreError(path + ": no such file");
+    sqlite3* db = open_database(path, SQLITE_OPEN_READONLY);
+    std::optional<CaseRow> row;
+    try {
+        const StudyInfo info = read_info(db, path);
+        Statement s(db, "SELECT * FROM cases WHERE case_index = ?");
+        s.bind(1, std::bit_cast<std::int64_t>(case_index));
+        if (s.step()) read_row(s, info, path, row.emplace());
+    } catch (...) {
+        sqlite3_close(db);
+        throw;
+    }
+    sqlite3_close(db);
+    return row;
 }
 
 void for_each_case(const std::string& path, const std::function<void(const CaseRow&)>& visit) {
@@ -358,18 +397,7 @@ void for_each_case(const std::string& path, const std::function<void(const CaseR
         Statement s(db, "SELECT * FROM cases ORDER BY case_index");
         CaseRow row;
         while (s.step()) {
-            row.case_index = static_cast<std::uint64_t>(s.integer(0));
-            const auto status = status_from_name(s.text(1));
-            if (!status) throw StudyStoreError(path + ": an unknown status " + s.text(1));
-            row.status = *status;
-            row.message = s.text(2);
-            row.inputs.clear();
-            row.outputs.clear();
-            int column = 3;
-            for (std::size_t k = 0; k < info.inputs.size(); ++k)
-                row.inputs.push_back(s.real(column++));
-            for (std::size_t k = 0; k < info.outputs.size(); ++k)
-                row.outputs.push_back(s.real(column++));
+            read_row(s, info, path, row);
             visit(row);
         }
     } catch (...) {

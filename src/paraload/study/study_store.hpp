@@ -93,6 +93,8 @@ class StudyStore {
 StudyInfo read_study_info(const std::string& path);
 // Every case row, by case_index.
 std::vector<CaseRow> read_cases(const std::string& path);
+// The row of case `case_index`, or nothing when the study has none.
+std::optional<CaseRow> read_case(const std::string& path, std::uint64_t case_index);
 // Calls `visit` with each case row in case_index order, one row in memory
 // at a time (a report over 10^6 cases).
 void for_each_case(const std::string& path, const std::function<void(const CaseRow&)>& visit);
