@@ -72,9 +72,24 @@ struct DisperseArgs {
     std::uint64_t cases = 0;
     std::optional<std::uint64_t> seed;  // else the table's, else 1
     unsigned threads = 1;
-    std::string sampling;  // "mc", "lhs"; else the table's, else mc
+    std::string sampling;                 // "mc", "lhs"; else the table's, else mc
+    std::uint64_t shard = 0, shards = 0;  // slice k of K (--shard k/K); 0: the whole study
     bool quiet = false;
 };
 int disperse_command(const DisperseArgs& args);
+
+struct MergeArgs {
+    std::vector<std::string> shards;  // shard databases of one study
+    std::string output;               // the new study database
+    bool quiet = false;
+};
+int merge_command(const MergeArgs& args);
+
+struct RerunArgs {
+    std::string study;
+    std::uint64_t case_index = 0;
+    std::string output;  // the case file; `-`: standard output
+};
+int rerun_command(const RerunArgs& args);
 
 }  // namespace paraload::app

@@ -10,10 +10,9 @@
 #include <mutex>
 
 #include "commands.hpp"
-#include "paraload/io/case/case_file.hpp"
 #include "paraload/io/read_input_file.hpp"
 #include "paraload/study/case_runner.hpp"
-#include "paraload/study/schema_inputs.hpp"
+#include "paraload/study/study_case.hpp"
 #include "paraload/study/study_driver.hpp"
 #include "paraload/study/study_store.hpp"
 
@@ -55,20 +54,9 @@ int disperse_command(const DisperseArgs& a) {
         std::cerr << "paraload disperse: " << a.input << ": " << why << '\n';
         return kExitBadInput;
     }
-    CaseFile file = parse_case_toml(*text, a.input);
-    if (file.runs.size() != 1) {
-        std::cerr << "paraload disperse: " << a.input << ": expected a case file of one run, found "
-                  << file.runs.size() << " runs ([[runs]])\n";
-        return kExitBadInput;
-    }
-    Case nominal = file.runs[0].input;
-    study::SchemaInputs schema(nominal);
-    const study::Dispersions dispersions = study::read_dispersions(*text, a.input, schema);
-    if (dispersions.inputs.empty()) {
-        std::cerr << "paraload disperse: " << a.input
-                  << ": expected a [dispersions] table naming at least one input, found none\n";
-        return kExitBadInput;
-    }
+    // As paraload rerun reads the study's stored text (study_case.hpp).
+    const study::StudyCase study_case = study::read_study_case(*text, a.input);
+    const study::Dispersions& dispersions = study_case.dispersions;
     const std::uint64_t seed = a.seed ? *a.seed : dispersions.seed.value_or(1);
     const study::Sampling sampling =
         !a.sampling.empty() ? *study::sampling_from_name(a.sampling)
@@ -83,19 +71,38 @@ int disperse_command(const DisperseArgs& a) {
     info.sampling = std::string(study::sampling_name(sampling));
     for (const study::DispersedInput& d : dispersions.inputs) info.inputs.push_back(d.path);
     info.outputs = study::case_output_names();
+    // A slice of the indices into a database of its own (paraload merge joins them).
+    std::pair<std::uint64_t, std::uint64_t> range{0, a.cases};
+    if (a.shards > 0) {
+        range = study::shard_range(a.shard, a.shards, a.cases);
+        info.shard = std::to_string(a.shard) + "/" + std::to_string(a.shards);
+    }
 
     try {
         study::StudyStore store(a.output, info);
         const study::DispersionSampler sampler(dispersions, seed, a.cases, sampling);
-        const study::StudyCaseRunner runner(file.runs[0], dispersions);
+        const study::StudyCaseRunner runner(study_case.nominal, dispersions);
         StudyProgressLine line;
         study::StudyRunOptions options;
         options.threads = a.threads;
+        options.begin = range.first;
+        options.end = range.second;
         if (!a.quiet) options.progress = [&](const study::StudyProgress& p) { line.update(p); };
-        const study::StudyProgress p = study::run_study(
-            store, sampler,
-            [&](std::uint64_t, std::span<const double> draws) { return runner(draws); }, options);
-        if (!a.quiet)
+        // An empty slice (more shards than cases) is an empty study; the
+        // driver's end 0 would mean every case.
+        const study::StudyProgress p =
+            range.first == range.second
+                ? study::StudyProgress{}
+                : study::run_study(
+                      store, sampler,
+                      [&](std::uint64_t, std::span<const double> draws) { return runner(draws); },
+                      options);
+        if (!a.quiet && a.shards > 0)
+            std::cerr << a.output << ": shard " << info.shard << ", cases " << range.first << " to "
+                      << range.second << " (exclusive) of " << a.cases << ": " << store.row_count()
+                      << " of " << range.second - range.first << " stored (" << p.done
+                      << " run now, " << p.failed << " failed)\n";
+        else if (!a.quiet)
             std::cerr << a.output << ": " << store.row_count() << " of " << a.cases
                       << " cases stored (" << p.done << " run now, " << p.failed << " failed)\n";
         return kExitOk;

@@ -54,6 +54,25 @@ CLI::Validator positive_finite(const std::string& name) {
         "POSITIVE");
 }
 
+// --shard k/K: whole numbers with 1 <= k <= K; the reason it is not, or "".
+std::string parse_shard(const std::string& s, std::uint64_t& k, std::uint64_t& shards) {
+    const std::string expected =
+        "expected k/K, whole numbers with 1 <= k <= K (such as 2/3: the second of three "
+        "slices), found '" +
+        s + "'";
+    const auto slash = s.find('/');
+    if (slash == std::string::npos) return expected;
+    const auto whole = [](const std::string& t, std::uint64_t& v) {
+        if (t.empty() || t.size() > 18 || t.find_first_not_of("0123456789") != std::string::npos)
+            return false;
+        v = std::stoull(t);
+        return true;
+    };
+    if (!whole(s.substr(0, slash), k) || !whole(s.substr(slash + 1), shards) || k < 1 || k > shards)
+        return expected;
+    return "";
+}
+
 void add_run_options(CLI::App* cmd, RunArgs& run) {
     cmd->add_option("INPUT", run.input,
                     "A 1973 card deck (80-column cards, 8F10.0) or a TOML case file "
@@ -189,8 +208,41 @@ int main(int argc, char** argv) {
     disperse_cmd
         ->add_option("--sampling", disperse.sampling, "mc or lhs (default: the table's, else mc)")
         ->check(CLI::IsMember({"mc", "lhs"}));
+    std::string shard;
+    disperse_cmd
+        ->add_option("--shard", shard,
+                     "k/K: run only slice k of K of the case indices, into a database of its "
+                     "own (paraload merge joins the K databases)")
+        ->check(CLI::Validator(
+            [](std::string& s) {
+                std::uint64_t k = 0, n = 0;
+                return parse_shard(s, k, n);
+            },
+            "k/K"));
     disperse_cmd->add_option("-o,--output", disperse.output, "The study database")->required();
     disperse_cmd->add_flag("-q,--quiet", disperse.quiet, "No progress");
+
+    MergeArgs merge;
+    CLI::App* merge_cmd = app.add_subcommand(
+        "merge", "Join the shard databases of one study (disperse --shard k/K) into one");
+    merge_cmd->add_option("SHARDS", merge.shards, "The shard databases")->required();
+    merge_cmd->add_option("-o,--output", merge.output, "The study database to write (new)")
+        ->required();
+    merge_cmd->add_flag("-q,--quiet", merge.quiet, "Say nothing when the merge succeeds");
+
+    RerunArgs rerun;
+    CLI::App* rerun_cmd = app.add_subcommand(
+        "rerun", "Write one case of a study as a case file that reproduces it (paraload run)");
+    rerun_cmd->add_option("STUDY", rerun.study, "A study database written by paraload disperse")
+        ->required();
+    rerun_cmd->add_option("--case", rerun.case_index, "The case index (from 0)")
+        ->required()
+        ->check(CLI::NonNegativeNumber);
+    rerun_cmd
+        ->add_option("-o,--output", rerun.output,
+                     "The case file to write (- for standard "
+                     "output)")
+        ->required();
 
     try {
         app.parse(argc, argv);
@@ -203,7 +255,12 @@ int main(int argc, char** argv) {
         if (*convert_cmd) return convert_command(convert);
         if (*schema_cmd) return schema_command(schema);
         if (*report_cmd) return report_command(report);
-        if (*disperse_cmd) return disperse_command(disperse);
+        if (*disperse_cmd) {
+            if (!shard.empty()) parse_shard(shard, disperse.shard, disperse.shards);
+            return disperse_command(disperse);
+        }
+        if (*merge_cmd) return merge_command(merge);
+        if (*rerun_cmd) return rerun_command(rerun);
         return plot_command(plot);
     } catch (const paraload::InputError& e) {
         std::cerr << e.what() << '\n';
@@ -212,6 +269,8 @@ int main(int argc, char** argv) {
         // A plan that cannot run, an output over an input.
         std::cerr << (*run_cmd        ? "paraload run: "
                       : *disperse_cmd ? "paraload disperse: "
+                      : *merge_cmd    ? "paraload merge: "
+                      : *rerun_cmd    ? "paraload rerun: "
                       : *convert_cmd  ? "paraload convert: "
                                       : "paraload plot: ")
                   << e.what() << '\n';

@@ -8,6 +8,10 @@ set(PARALOAD_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(paraload_test_support INTERFACE)
 target_link_libraries(paraload_test_support INTERFACE paraload::paraload GTest::gtest_main paraload_toml
                                                       nlohmann_json::nlohmann_json)
+# The study tests compare databases with SQLite's own queries.
+if(TARGET SQLite::SQLite3)
+  target_link_libraries(paraload_test_support INTERFACE SQLite::SQLite3)
+endif()
 target_compile_definitions(paraload_test_support INTERFACE
   PARALOAD_TEST_DATA="${PARALOAD_TEST_DATA}"
   PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>")
