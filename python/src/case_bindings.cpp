@@ -178,7 +178,7 @@ void bind_case(py::module_& m) {
         .def(
             "to_toml",
             [](const PyCase& c) {
-                return write_case_toml(c.run, c.file.empty() ? "Python" : c.file);
+                return write_case_toml(c.run, case_toml_header(c.file.empty() ? "Python" : c.file));
             },
             "The case as a case file: Case.from_toml(case.to_toml()) gives it back.")
         .def("_get", &get)

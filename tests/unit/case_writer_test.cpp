@@ -16,7 +16,8 @@ namespace {
 const std::string kExamples = std::string(PARALOAD_TEST_DATA) + "/../examples";
 
 CaseRun read_back(const CaseRun& run) {
-    const CaseFile f = parse_case_toml(write_case_toml(run, "a test"), "written.toml");
+    const CaseFile f =
+        parse_case_toml(write_case_toml(run, case_toml_header("a test")), "written.toml");
     EXPECT_EQ(f.runs.size(), 1u);
     return f.runs.at(0);
 }
@@ -57,7 +58,7 @@ TEST(WriteCaseToml, ManualRunWithSwitchesAndIntegrationReadsBack) {
 TEST(WriteCaseToml, RunThatSetsNothingWritesNoIntegrationAndNoSwitch) {
     const CaseRun run = read_case_file(kExamples + "/sample.toml").runs.at(0);
     ASSERT_EQ(run.options.equations, EquationSet::listing_1973);
-    const std::string text = write_case_toml(run, "sample.toml");
+    const std::string text = write_case_toml(run, case_toml_header("sample.toml"));
     EXPECT_EQ(text.find("[integration]"), std::string::npos);
     EXPECT_NE(text.find("equations = \"1973\""), std::string::npos);
     const CaseRun back = read_back(run);

@@ -365,16 +365,26 @@ std::string toml_string(const std::string& text) {
     return s + "\"";
 }
 
-std::string write_case_toml(const CaseRun& run, const std::string& source) {
+CaseTomlNotes case_toml_header(const std::string& source) {
+    return {{"paraload case file, written from " + source + ".",
+             "docs/case-format.md describes every key. Values are SI (m, kg, s, N); angles",
+             "are in degrees where the degree value reads back to the same radians."},
+            {}};
+}
+
+std::string write_case_toml(const CaseRun& run, const CaseTomlNotes& notes) {
     std::ostringstream out;
-    out << "# paraload case file, written from " << source << ".\n"
-        << "# docs/case-format.md describes every key. Values are SI (m, kg, s, N); angles\n"
-        << "# are in degrees where the degree value reads back to the same radians.\n";
+    for (const std::string& line : notes.header) out << (line.empty() ? "#" : "# " + line) << "\n";
     write_model(out, run.options.equations, run.switches);
     write_integration(out, run.integration);
     for (const Section& s : sections_of(run.input)) {
         out << "\n[" << s.name << "]\n";
-        for (const Entry& e : s.entries) write_entry(out, e.key, e, true);
+        for (const Entry& e : s.entries) {
+            const auto note = notes.inputs.find(s.name + "." + e.key);
+            if (note != notes.inputs.end())
+                for (const std::string& line : note->second) out << "# " << line << "\n";
+            write_entry(out, e.key, e, true);
+        }
     }
     return out.str();
 }

@@ -11,7 +11,9 @@
 // giving what differs from run 1.
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "paraload/io/deck/deck_reader.hpp"
 #include "paraload/run/run_request.hpp"
@@ -20,11 +22,23 @@ namespace paraload {
 
 std::string convert_deck_to_toml(const Deck& deck);
 
-// One run as a case file: its [model] equations and the switches it sets,
-// its [integration] table, then every input as convert_deck_to_toml()
-// writes them, so parse_case_toml() gives the same Case, options and
-// integration back. `source` names where the run came from, in the header.
-std::string write_case_toml(const CaseRun& run, const std::string& source);
+// Comments for write_case_toml(): lines (without "# ") at the top of the
+// file, and lines above the key of an input, by its schema path.
+struct CaseTomlNotes {
+    std::vector<std::string> header;
+    std::map<std::string, std::vector<std::string>, std::less<>> inputs;
+};
+
+// The usual header of a written case file: where it came from and how to
+// read it.
+CaseTomlNotes case_toml_header(const std::string& source);
+
+// One run as a complete case file: [model] (its equations and the switches
+// the run sets), [integration] (what the run sets), then every input of the
+// schema as convert_deck_to_toml() writes it, so parse_case_toml() of the
+// text gives back the run's case and plan bit for bit (its outputs are not
+// written).
+std::string write_case_toml(const CaseRun& run, const CaseTomlNotes& notes = {});
 
 // The shortest TOML number that reads back to `v` (an integer literal when
 // `v` is a whole number below 1e15; "-0.0", "inf", "-inf", "nan").
