@@ -21,6 +21,33 @@ std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t k, std::uint64
     return {edge(k - 1), edge(k)};
 }
 
+CaseRow run_case(std::uint64_t case_index, const DispersionSampler& sampler,
+                 const CaseRunner& runner, std::size_t output_count) {
+    CaseRow row;
+    row.case_index = case_index;
+    row.inputs = sampler.values(case_index);
+    try {
+        CaseOutcome outcome = runner(case_index, row.inputs);
+        row.status = outcome.status;
+        row.message = std::move(outcome.message);
+        row.outputs = std::move(outcome.outputs);
+    } catch (const std::exception& e) {
+        row.status = CaseStatus::failed;
+        row.message = e.what();
+        row.outputs.clear();
+    } catch (...) {
+        row.status = CaseStatus::failed;
+        row.message = "the case runner threw an unknown exception";
+        row.outputs.clear();
+    }
+    if (row.outputs.empty()) row.outputs.assign(output_count, std::nan(""));
+    // The runner's contract broken: the study stops.
+    if (row.outputs.size() != output_count)
+        throw std::logic_error("the case runner gave " + std::to_string(row.outputs.size()) +
+                               " outputs for a study of " + std::to_string(output_count));
+    return row;
+}
+
 StudyProgress run_study(StudyStore& store, const DispersionSampler& sampler,
                         const CaseRunner& runner, const StudyRunOptions& options) {
     const StudyInfo& info = store.info();
@@ -42,29 +69,7 @@ StudyProgress run_study(StudyStore& store, const DispersionSampler& sampler,
             while (true) {
                 const std::size_t k = next.fetch_add(1);
                 if (k >= todo.size()) return;
-                CaseRow row;
-                row.case_index = todo[k];
-                row.inputs = sampler.values(row.case_index);
-                try {
-                    CaseOutcome outcome = runner(row.case_index, row.inputs);
-                    row.status = outcome.status;
-                    row.message = std::move(outcome.message);
-                    row.outputs = std::move(outcome.outputs);
-                } catch (const std::exception& e) {
-                    row.status = CaseStatus::failed;
-                    row.message = e.what();
-                    row.outputs.clear();
-                } catch (...) {
-                    row.status = CaseStatus::failed;
-                    row.message = "the case runner threw an unknown exception";
-                    row.outputs.clear();
-                }
-                if (row.outputs.empty()) row.outputs.assign(info.outputs.size(), std::nan(""));
-                // The runner's contract broken: stop the study (outer catch).
-                if (row.outputs.size() != info.outputs.size())
-                    throw std::logic_error(
-                        "the case runner gave " + std::to_string(row.outputs.size()) +
-                        " outputs for a study of " + std::to_string(info.outputs.size()));
+                CaseRow row = run_case(todo[k], sampler, runner, info.outputs.size());
                 const std::lock_guard lock(writer);
                 if (failure) return;
                 ++progress.done;

@@ -42,6 +42,13 @@ struct StudyRunOptions {
 std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t k, std::uint64_t shards,
                                                     std::uint64_t case_count);
 
+// Case `case_index`'s row: its draws, and the runner's outcome (a runner
+// that throws: the case failed, with the message; no outputs: all NaN).
+// Throws std::logic_error when the runner gives other than `output_count`
+// outputs. What every thread (and every MPI rank) does with a case.
+CaseRow run_case(std::uint64_t case_index, const DispersionSampler& sampler,
+                 const CaseRunner& runner, std::size_t output_count);
+
 // Runs every case of [begin, end) that `store` has no row for; returns the
 // progress at the end. Rows are committed before it returns.
 StudyProgress run_study(StudyStore& store, const DispersionSampler& sampler,
