@@ -14,6 +14,7 @@ option(PARALOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(PARALOAD_TSAN "Build with ThreadSanitizer (.ci/tsan)" OFF)
 option(PARALOAD_BENCH "Build the Google Benchmark targets" OFF)
 option(PARALOAD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; fuzz/README.md)" OFF)
+option(PARALOAD_MPI "Build the command with MPI: mpirun -n K paraload disperse (docs/dispersion.md)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(PARALOAD_WERROR)
@@ -97,6 +98,10 @@ target_include_directories(paraload PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(paraload PRIVATE paraload_io CLI11::CLI11)
 if(TARGET paraload_study)
   target_link_libraries(paraload PRIVATE paraload_study)
+endif()
+if(TARGET paraload_mpi)
+  target_link_libraries(paraload PRIVATE paraload_mpi)
+  target_compile_definitions(paraload PRIVATE PARALOAD_WITH_MPI=1)
 endif()
 # The C++ runtime linked in: a run of the sample spends more time starting
 # than computing, and loading and relocating libstdc++.so is the largest part

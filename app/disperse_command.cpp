@@ -10,6 +10,7 @@
 #include <mutex>
 
 #include "commands.hpp"
+#include "disperse_mpi.hpp"
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/io/read_input_file.hpp"
 #include "paraload/study/case_runner.hpp"
@@ -85,6 +86,12 @@ int disperse_command(const DisperseArgs& a) {
     info.outputs = study::case_output_names();
 
     try {
+        // Under mpirun, two ranks or more: the study over the ranks.
+        StudyProgressLine ranks_line;
+        if (const auto status =
+                disperse_on_mpi_ranks(a, info, file.runs[0], dispersions, sampling,
+                                      [&](const study::StudyProgress& p) { ranks_line.update(p); }))
+            return *status;
         study::StudyStore store(a.output, info);
         const study::DispersionSampler sampler(dispersions, seed, a.cases, sampling);
         const study::StudyCaseRunner runner(file.runs[0], dispersions);

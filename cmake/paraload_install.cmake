@@ -12,10 +12,11 @@ install(TARGETS ${PARALOAD_LIBRARY_TARGETS} paraload_library EXPORT paraloadTarg
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS paraload RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Every header, whatever folder it is in; toml_library.hpp is the reader's
-# private wrapper of toml++ (its only includers are .cpp files).
+# private wrapper of toml++ (its only includers are .cpp files), and mpi/
+# is the command's (its layer is not installed).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/paraload DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h"
-        PATTERN "toml_library.hpp" EXCLUDE)
+        PATTERN "toml_library.hpp" EXCLUDE PATTERN "mpi" EXCLUDE)
 install(EXPORT paraloadTargets NAMESPACE paraload:: DESTINATION ${PARALOAD_CMAKE_DIR})
 
 if(TARGET paraload_study)

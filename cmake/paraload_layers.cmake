@@ -8,7 +8,7 @@
 # "." is the files directly in src/paraload/ (case.hpp, model_options.*).
 # A layer may include its own folders and those of every layer it links,
 # directly or through another layer.
-set(PARALOAD_LAYERS input physics integrate run io study)
+set(PARALOAD_LAYERS input physics integrate run io study mpi)
 
 set(PARALOAD_LAYER_input_FOLDERS . input)
 set(PARALOAD_LAYER_input_LINKS "")
@@ -30,10 +30,17 @@ set(PARALOAD_LAYER_io_LINKS run)
 set(PARALOAD_LAYER_study_FOLDERS study)
 set(PARALOAD_LAYER_study_LINKS io)
 
+# A study over MPI ranks (OpenMPI): built only with PARALOAD_MPI (a layer's
+# OPTION), for the command alone, so the library stays free of MPI and is
+# installed without it.
+set(PARALOAD_LAYER_mpi_FOLDERS mpi)
+set(PARALOAD_LAYER_mpi_LINKS study)
+set(PARALOAD_LAYER_mpi_OPTION PARALOAD_MPI)
+
 # Not libraries, but checked the same way: the command (app/) links io and,
-# when it exists, study.
+# when they are built, study and mpi.
 set(PARALOAD_CHECKED_PROGRAMS app)
-set(PARALOAD_PROGRAM_app_LINKS io study)
+set(PARALOAD_PROGRAM_app_LINKS io study mpi)
 
 # Every layer a layer may include: itself and everything it links, closed
 # transitively. Sets ${out}.

@@ -19,6 +19,11 @@ endforeach()
 
 set(PARALOAD_LIBRARY_TARGETS "")
 foreach(layer ${PARALOAD_LAYERS})
+  # A layer under an option (mpi): built when it is on, for the command only.
+  set(option ${PARALOAD_LAYER_${layer}_OPTION})
+  if(option AND NOT ${option})
+    continue()
+  endif()
   set(sources "")
   foreach(folder ${PARALOAD_LAYER_${layer}_FOLDERS})
     if(folder STREQUAL ".")
@@ -37,7 +42,9 @@ foreach(layer ${PARALOAD_LAYERS})
   add_library(${target} STATIC ${sources})
   add_library(paraload::${layer} ALIAS ${target})
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${layer})
-  list(APPEND PARALOAD_LIBRARY_TARGETS ${target})
+  if(NOT option)
+    list(APPEND PARALOAD_LIBRARY_TARGETS ${target})
+  endif()
   foreach(dep ${PARALOAD_LAYER_${layer}_LINKS})
     if(NOT TARGET paraload_${dep})
       message(FATAL_ERROR "paraload_${layer} links paraload_${dep}, which has no sources")
@@ -74,6 +81,14 @@ target_link_libraries(paraload_input PUBLIC Eigen3::Eigen Boost::headers)
 if(TARGET paraload_study)
   find_package(SQLite3 REQUIRED)
   target_link_libraries(paraload_study PRIVATE SQLite::SQLite3)
+endif()
+
+# MPI (OpenMPI's C interface: its C++ bindings, gone from MPI 3, are not
+# linked) for the mpi layer alone.
+if(TARGET paraload_mpi)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(paraload_mpi PUBLIC MPI::MPI_CXX)
 endif()
 
 # Everything: paraload::paraload in the build and once installed.

@@ -52,6 +52,18 @@ if(EXISTS ${PARALOAD_CONCURRENCY_TEST})
                        DISCOVERY_TIMEOUT 60)
 endif()
 
+# paraload disperse under mpirun (PARALOAD_MPI): the tests start mpirun
+# themselves, with two and three ranks.
+if(TARGET paraload_mpi)
+  find_package(SQLite3 REQUIRED)
+  add_executable(mpi_tests mpi/mpi_study_test.cpp)
+  target_link_libraries(mpi_tests PRIVATE paraload_test_support SQLite::SQLite3)
+  target_include_directories(mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_compile_definitions(mpi_tests PRIVATE PARALOAD_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_tests paraload)
+  gtest_discover_tests(mpi_tests PROPERTIES LABELS "validation;mpi" DISCOVERY_TIMEOUT 60)
+endif()
+
 # The layering of cmake/paraload_layers.cmake over src/paraload/ and app/,
 # and the check itself on a tree with a physics header that includes run/.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DPARALOAD_ROOT=${PROJECT_SOURCE_DIR}

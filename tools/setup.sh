@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian packages paraload needs and builds it into build/.
-# Usage: tools/setup.sh   (as root, or with sudo available)
+# Usage: tools/setup.sh [CMAKE OPTIONS]   (as root, or with sudo available);
+# the options go to the configure step (.ci/run: -DPARALOAD_MPI=ON).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-packages=(cmake g++ make libeigen3-dev libboost-dev libcli11-dev libgtest-dev libtomlplusplus-dev nlohmann-json3-dev libsqlite3-dev gnuplot-nox clang-format)
+packages=(cmake g++ make libeigen3-dev libboost-dev libcli11-dev libgtest-dev libtomlplusplus-dev nlohmann-json3-dev libsqlite3-dev gnuplot-nox clang-format libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -14,5 +15,5 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo_cmd apt-get update
   $sudo_cmd apt-get install -y "${missing[@]}"
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@"
 cmake --build build -j"$(nproc)"
