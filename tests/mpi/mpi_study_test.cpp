@@ -1,13 +1,17 @@
 // paraload disperse under mpirun (built with PARALOAD_MPI): two ranks give
 // the one-thread study row for row and bit for bit, a re-run completes a
-// study with scattered missing cases to the same table, and what is
-// refused is refused once, with a non-zero status, on every rank.
+// study killed on two ranks, or with scattered missing cases, to the same
+// table, and what is refused is refused once, with a non-zero status, on
+// every rank.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "paraload/study/study_store.hpp"
@@ -101,6 +105,35 @@ TEST(MpiStudy, ARerunCompletesAStudyMissingScatteredCases) {
     ASSERT_EQ(read_cases(partial).size(), 17u);  // of 0-24, not 1, 4, ..., 22
     ASSERT_EQ(run(mpirun + "3 " + paraload_command + args + partial), 0);
     expect_identical(whole, partial, 30);
+}
+
+TEST(MpiStudy, AStudyKilledOnTwoRanksIsCompletedToTheSameTable) {
+    TempDir dir;
+    const std::string whole = dir.file("whole.db"), killed = dir.file("killed.db");
+    const std::string args = " disperse " + example + " -n 2000 -q -o ";
+    ASSERT_EQ(run(paraload_command + args + whole + " --threads 1"), 0);
+    // One rank killed with SIGKILL once the first batch is committed
+    // (mpirun then ends the other): the re-run must complete the study.
+    const std::string command =
+        "exec " + mpirun + "2 " + paraload_command + args + killed + " >/dev/null 2>&1";
+    const pid_t launcher = fork();
+    ASSERT_GE(launcher, 0);
+    if (launcher == 0) {
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    for (int i = 0; i < 6000 && committed_case_count(killed) == 0; ++i) usleep(5000);
+    const std::string id = std::to_string(launcher);
+    std::ifstream children("/proc/" + id + "/task/" + id + "/children");
+    pid_t rank = 0;
+    if (children >> rank) kill(rank, SIGKILL);
+    int status = 0;
+    waitpid(launcher, &status, 0);
+    const std::uint64_t before = committed_case_count(killed);
+    EXPECT_GT(before, 0u);
+    ASSERT_EQ(run(mpirun + "2 " + paraload_command + args + killed), 0);
+    expect_identical(whole, killed, 2000);
+    RecordProperty("committed_before_rerun", static_cast<int>(before));
 }
 
 TEST(MpiStudy, OneRankIsTheThreadedRun) {
