@@ -89,7 +89,7 @@ int disperse_command(const DisperseArgs& a) {
         // Under mpirun, two ranks or more: the study over the ranks.
         StudyProgressLine ranks_line;
         if (const auto status =
-                disperse_on_mpi_ranks(a, info, file.runs[0], dispersions, sampling,
+                disperse_on_mpi_ranks(a, info, file.runs[0], dispersions, sampling, {0, a.cases},
                                       [&](const study::StudyProgress& p) { ranks_line.update(p); }))
             return *status;
         study::StudyStore store(a.output, info);

@@ -21,6 +21,7 @@ namespace paraload::app {
 // into the same database: refused, once (rank 0 prints).
 std::optional<int> disperse_on_mpi_ranks(const DisperseArgs&, const study::StudyInfo&,
                                          const CaseRun&, const study::Dispersions&, study::Sampling,
+                                         std::pair<std::uint64_t, std::uint64_t>,
                                          const std::function<void(const study::StudyProgress&)>&) {
     const auto number = [](const char* name) {
         const char* value = std::getenv(name);
@@ -40,6 +41,7 @@ std::optional<int> disperse_on_mpi_ranks(const DisperseArgs&, const study::Study
 std::optional<int> disperse_on_mpi_ranks(
     const DisperseArgs& a, const study::StudyInfo& info, const CaseRun& nominal,
     const study::Dispersions& dispersions, study::Sampling sampling,
+    std::pair<std::uint64_t, std::uint64_t> cases,
     const std::function<void(const study::StudyProgress&)>& progress) {
     if (!mpi::started_by_mpi_launcher()) return std::nullopt;
     const study::DispersionSampler sampler(dispersions, info.seed, info.case_count, sampling);
@@ -77,6 +79,10 @@ std::optional<int> disperse_on_mpi_ranks(
             return kExitOk;
         }
         study::StudyRunOptions options;
+        // An empty slice as [N, N): the driver's end 0 would mean every case.
+        const bool empty = cases.first == cases.second;
+        options.begin = empty ? info.case_count : cases.first;
+        options.end = empty ? info.case_count : cases.second;
         if (!a.quiet) options.progress = progress;
         const study::StudyProgress p =
             mpi::run_study_as_writer(session, *store, sampler, runner, options);

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <optional>
+#include <utility>
 
 #include "commands.hpp"
 #include "paraload/run/run_request.hpp"
@@ -17,10 +18,12 @@ namespace paraload::app {
 // the only one printing, and gives the exit status; an error on any rank
 // ends every rank with its message and a non-zero status. std::nullopt
 // when not built with MPI, not started by a launcher, or on one rank: the
-// caller runs the study on threads, as without MPI.
+// caller runs the study on threads, as without MPI. `cases` is the slice
+// of the case indices to run, [first, second).
 std::optional<int> disperse_on_mpi_ranks(
     const DisperseArgs& args, const study::StudyInfo& info, const CaseRun& nominal,
     const study::Dispersions& dispersions, study::Sampling sampling,
+    std::pair<std::uint64_t, std::uint64_t> cases,
     const std::function<void(const study::StudyProgress&)>& progress);
 
 }  // namespace paraload::app
