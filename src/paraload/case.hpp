@@ -7,6 +7,7 @@
 // the full map.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,41 @@ struct InflationSchedule {
     std::vector<double> pitch_inertia;  // IIYP [kg m^2]
 };
 
+// Inflation by reefing stages (docs/inflation.md), the case file's
+// [decelerator.opening]: when given, it replaces the inflation table in the
+// dynamics (reference area, added mass and pitch inertia), starting at line
+// stretch at run.start_time. Read by inflation/opening_input.hpp.
+struct DisreefTrigger {
+    enum class Quantity { time_from_line_stretch, time, altitude, dynamic_pressure, load };
+    Quantity quantity = Quantity::time_from_line_stretch;
+    bool falls_below = false;  // altitude, q, load: fires falling through `value` (else rising)
+    double value = 0;          // [s], [m], [Pa] or [N] as the quantity
+};
+
+struct OpeningStage {
+    double drag_area = 0;          // S_i [m^2], steady C_D S of the stage
+    double fill_constant = 0;      // n_i: t_f = n D0 sqrt(dlambda) / V^e
+    bool fill_to_peak = false;     // n measured to the overinflation peak (else to S_i)
+    double velocity_exponent = 1;  // e_i [-]
+    double growth_exponent = 2;    // j_i [-]
+    double overinflation = 1;      // C_o,i [-]
+    double deflation_time = 0;     // t_d,i [s]
+    bool skipped = false;
+    std::vector<DisreefTrigger> disreef;  // any ends the stage (not read for the last)
+};
+
+struct OpeningModel {
+    double nominal_diameter = 0;   // D0 [m]
+    double initial_drag_area = 0;  // S when the first stage starts [m^2]
+    double pitch_inertia = 0;      // the decelerator's own, without air [kg m^2]
+    // The canopy's air (inflation/canopy_air_mass.hpp): added mass and its inertia.
+    double projected_diameter_ratio = 0.67;
+    double depth_ratio = 1;
+    double apparent_mass_coefficient = 1;
+    bool include_enclosed_air = true;
+    std::vector<OpeningStage> stages;  // the last is full open
+};
+
 struct Decelerator {
     double mass = 0;              // MP  [kg] without added mass
     double reference_length = 0;  // DP  [m]
@@ -69,6 +105,7 @@ struct Decelerator {
     double inflation_start = 0;     // TI  [s]: printed only
     InflationSchedule inflation;
     AeroTables aero;
+    std::optional<OpeningModel> opening;  // absent: the table above drives the inflation
 };
 
 // Two-leg bridle on the forebody (section III-2, Figure 6). Attach point 1 is

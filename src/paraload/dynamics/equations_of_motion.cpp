@@ -4,6 +4,7 @@
 
 #include "paraload/atmosphere/gravity.hpp"
 #include "paraload/dynamics/body_coupling.hpp"
+#include "paraload/inflation/opening_inflation.hpp"
 #include "paraload/math/constants.hpp"
 #include "paraload/wind/gust.hpp"
 
@@ -20,6 +21,7 @@ struct CallSetup {
     TetherMemory* memory;  // lagged: SUBR's memory; converged: a scratch copy
     IterationPolicy policy;
     BodyState* movable;  // the decelerator the listing's SUSPEN may move
+    const OpeningState* opening;
 };
 
 void evaluate_with(const Model& m, double t, const State& s, const CallSetup& call,
@@ -74,8 +76,21 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
     if (out.forebody_coefficients.alpha_out_of_range) out.out_of_range |= kForebodyAlpha;
     if (out.decel_coefficients.mach_out_of_range) out.out_of_range |= kDeceleratorMach;
     if (out.decel_coefficients.alpha_out_of_range) out.out_of_range |= kDeceleratorAlpha;
-    out.inflation = inflation_at(c.decelerator.inflation, t);
-    if (out.inflation.out_of_range) out.out_of_range |= kInflationTime;
+    if (m.opening && call.opening) {
+        // Stages: SPI = S / C_A0 so that the drag at zero incidence is q S.
+        const double ca0 =
+            aerodynamic_coefficients(c.decelerator.aero, m.decelerator_tables_share_grid,
+                                     out.decelerator.mach, 0., 0.)
+                .axial;
+        const OpeningInflation o =
+            opening_inflation(*m.opening, m.opening_shape, *call.opening, t, decel_density,
+                              c.decelerator.opening->pitch_inertia, ca0);
+        out.inflation = o.state;
+        out.decel_drag_area_at_zero_incidence = o.drag_area;
+    } else {
+        out.inflation = inflation_at(c.decelerator.inflation, t);
+        if (out.inflation.out_of_range) out.out_of_range |= kInflationTime;
+    }
     out.decel_mass = c.decelerator.mass + out.inflation.added_mass;
 
     const double fb_rate_speed =
@@ -124,24 +139,46 @@ CallMemory initial_call_memory(const Model& m) {
 }
 
 void evaluate_listing_call(const Model& m, double t, State& state, CallMemory& memory,
-                           Evaluation& out) {
+                           Evaluation& out, const OpeningState* opening) {
     const ReactionControl& rc = m.input.reaction_control;
     memory.reaction_control =
         update_reaction_control(memory.reaction_control, state.forebody.pitch_rate, t, rc, true);
     // The listing sets TORQ=0.0 right after its logic.
     if (!m.options.reaction_control) memory.reaction_control = {};
     const CallSetup call{memory.reaction_control.torque, &memory.tether,
-                         IterationPolicy::listing_1973(), &state.decelerator};
+                         IterationPolicy::listing_1973(), &state.decelerator, opening};
     evaluate_with(m, t, state, call, out);
 }
 
 void evaluate(const Model& m, double t, const State& state, const ReactionControlState& rcs,
-              Evaluation& out) {
+              Evaluation& out, const OpeningState* opening) {
     TetherMemory scratch = m.reference;
     const double torque =
         m.options.reaction_control ? reaction_torque_at(rcs, t, m.input.reaction_control) : 0.;
-    const CallSetup call{torque, &scratch, IterationPolicy::converged(), nullptr};
+    const CallSetup call{torque, &scratch, IterationPolicy::converged(), nullptr, opening};
     evaluate_with(m, t, state, call, out);
+}
+
+FlightSample flight_sample(const State& state, const Evaluation& e) {
+    FlightSample f;
+    f.altitude = state.decelerator.z;
+    f.airspeed = e.decelerator.airspeed;
+    f.dynamic_pressure = e.decelerator.dynamic_pressure;
+    f.tension = e.tether.tension;
+    return f;
+}
+
+OpeningState opening_start(const Model& m, double t, const State& s) {
+    const double pitch = s.decelerator.pitch;
+    const AtmosphereSample air = air_at(m, s.decelerator.z);
+    const FlightCondition fc = flight_condition(
+        s.decelerator, std::sin(pitch), std::cos(pitch), gust_at(m.input.gust, t).value,
+        air.density, air.speed_of_sound, m.k, m.options.legacy_constants);
+    FlightSample f;
+    f.altitude = s.decelerator.z;
+    f.airspeed = fc.airspeed;
+    f.dynamic_pressure = fc.dynamic_pressure;
+    return start_at_line_stretch(*m.opening, t, f);
 }
 
 }  // namespace paraload

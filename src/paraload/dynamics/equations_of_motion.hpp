@@ -14,6 +14,7 @@
 #include "paraload/dynamics/model.hpp"
 #include "paraload/dynamics/state.hpp"
 #include "paraload/inflation/inflation_schedule.hpp"
+#include "paraload/inflation/opening_phases.hpp"
 #include "paraload/tether/tether_solver.hpp"
 
 namespace paraload {
@@ -44,7 +45,8 @@ struct Evaluation {
     BodyForces decel_forces{};     // QXP, QZP, QTHEP
     double torque = 0;             // TORQ
     InflationState inflation{};
-    double decel_mass = 0;  // MP with added mass
+    double decel_drag_area_at_zero_incidence = 0;  // the opening's S [m^2]; 0 under the table
+    double decel_mass = 0;                         // MP with added mass
     TetherSolution tether{};
     Attitudes attitudes{};
     bool singular = false;  // the forebody's mass matrix had no usable pivot
@@ -63,12 +65,22 @@ CallMemory initial_call_memory(const Model& m);
 // `memory` (the lagged bridle iteration, the reaction-control state); with
 // elastic suspension lines it also moves the decelerator in `state`. Used
 // when ModelOptions::lagged_bridle_iteration is on.
+// `opening`: the opening's state when the model has one (Model::opening);
+// null takes the inflation table.
 void evaluate_listing_call(const Model& m, double t, State& state, CallMemory& memory,
-                           Evaluation& out);
+                           Evaluation& out, const OpeningState* opening = nullptr);
 
 // The pure right-hand side: a function of (t, state) and the reaction
-// control's phase (which changes only between steps).
+// control's phase and the opening's state (which change only at events).
 void evaluate(const Model& m, double t, const State& state,
-              const ReactionControlState& reaction_control, Evaluation& out);
+              const ReactionControlState& reaction_control, Evaluation& out,
+              const OpeningState* opening = nullptr);
+
+// What the opening's triggers read from an evaluation (opening_trigger.hpp).
+FlightSample flight_sample(const State& state, const Evaluation& e);
+
+// The opening at the run's start: line stretch at t, the first stage
+// starting with the decelerator's airspeed in `state` (no evaluation made).
+OpeningState opening_start(const Model& m, double t, const State& state);
 
 }  // namespace paraload

@@ -1,6 +1,7 @@
 #include "paraload/dynamics/model.hpp"
 
 #include "paraload/aero/aerodynamic_coefficients.hpp"
+#include "paraload/inflation/opening_input.hpp"
 #include "paraload/input/validation.hpp"
 #include "paraload/tether/spring_law.hpp"
 
@@ -33,8 +34,32 @@ Model build_model(const Case& c, const ModelOptions& options) {
         for (auto& p : problems) p.file = c.origin.file;
         throw InputError(std::move(problems));
     }
+    if (c.decelerator.opening) {
+        std::vector<InputProblem> problems;
+        for (const std::string& message : check_opening_input(*c.decelerator.opening)) {
+            const auto colon = message.find(':');
+            problems.push_back({c.origin.file, "",
+                                "decelerator.opening." + message.substr(0, colon),
+                                message.substr(colon + 2)});
+        }
+        // S / C_A0 is the model's reference area: C_A0 > 0 at every Mach number.
+        const AeroTables& aero = c.decelerator.aero;
+        for (const double mach : aero.axial.mach)
+            if (!(aerodynamic_coefficients(aero, mach, 0., 0.).axial > 0.))
+                problems.push_back(
+                    {c.origin.file, "", "decelerator.aero.axial",
+                     "expected an axial coefficient > 0 at zero incidence at every Mach number "
+                     "(the opening's drag area S is q S of drag there: the reference area is "
+                     "S / C_A0), found none at Mach " +
+                         std::to_string(mach)});
+        if (!problems.empty()) throw InputError(std::move(problems));
+    }
     Model m;
     m.input = c;
+    if (c.decelerator.opening) {
+        m.opening = opening_sequence(*c.decelerator.opening);
+        m.opening_shape = opening_canopy_shape(*c.decelerator.opening);
+    }
     m.options = options;
     m.k = options.legacy_constants ? AngleConstants::listing_1973() : AngleConstants::exact();
     if (options.legacy_constants) use_listing_degrees(m.input);

@@ -3,8 +3,12 @@
 // Constant through a run; the right-hand side reads it and nothing else.
 #pragma once
 
+#include <optional>
+
 #include "paraload/case.hpp"
 #include "paraload/dynamics/initial_geometry_report.hpp"
+#include "paraload/inflation/canopy_air_mass.hpp"
+#include "paraload/inflation/opening_phases.hpp"
 #include "paraload/model_options.hpp"
 #include "paraload/tether/bridle_geometry.hpp"
 #include "paraload/tether/suspension_lines.hpp"
@@ -27,6 +31,13 @@ struct Model {
     // cell look-up serves them (aerodynamic_coefficients()).
     bool forebody_tables_share_grid = false;
     bool decelerator_tables_share_grid = false;
+    // Inflation by stages (case.decelerator.opening), when chosen: the
+    // equations of motion take the decelerator's area, added mass and
+    // inertia from it and the opening's state instead of the table. The
+    // drivers' armed events refer to `opening`: a Model is not copied while
+    // it runs.
+    std::optional<OpeningSequence> opening;
+    CanopyShape opening_shape;
 };
 
 // Throws InputError (the problems of validate_case()) for a case that would

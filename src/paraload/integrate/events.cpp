@@ -28,6 +28,12 @@ std::string_view event_kind_name(EventKind kind) {
             return "end-time";
         case EventKind::end_altitude:
             return "end-altitude";
+        case EventKind::opening_stage:
+            return "opening-stage";
+        case EventKind::opening_corner:
+            return "opening-corner";
+        case EventKind::opening_steady:
+            return "opening-steady";
     }
     return "unknown";
 }

@@ -24,6 +24,12 @@ enum class EventKind {
     step_switch,               // T = TDTC: DT2 and DTP2 from here on
     end_time,                  // T = TTT (rk4: the first T > TTT)
     end_altitude,              // Z = HHH (rk4: the first Z < HHH)
+    // Inflation by stages (decelerator.opening): a stage starts (line
+    // stretch, a disreef), the drag area's slope jumps (overinflation peak,
+    // a stage steady), the full-open stage is steady.
+    opening_stage,
+    opening_corner,
+    opening_steady,
 };
 
 struct Event {

@@ -19,6 +19,7 @@
 #include "paraload/integrate/event_location.hpp"
 #include "paraload/integrate/ros34pw2_stepper.hpp"
 #include "paraload/integrate/state_vector.hpp"
+#include "paraload/run/opening_events.hpp"
 #include "paraload/run/print_schedule.hpp"
 #include "paraload/run/row_sink.hpp"
 #include "paraload/run/run_diagnostics.hpp"
@@ -45,7 +46,8 @@ class AdaptiveRun {
           rcs_params_(m.input.reaction_control),
           stepper_(make_stepper(s)),
           prints_(m.input.run),
-          stops_(known_stops(m)) {
+          stops_(known_stops(m)),
+          opening_(m) {
         rcs_active_ = m.options.reaction_control && rcs_params_.max_torque != 0.;
     }
 
@@ -67,7 +69,7 @@ class AdaptiveRun {
     // One evaluation of the right-hand side with the current phase.
     void eval(double t, const StateVector& x, Evaluation& e, long& counter) {
         ++counter;
-        evaluate(m_, t, unpack(x), rcs_, e);
+        evaluate(m_, t, unpack(x), rcs_, e, opening_.state());
     }
     static const char* fault_of(const Evaluation& e) {
         if (e.singular) return "the forebody's mass matrix is singular";
@@ -87,17 +89,20 @@ class AdaptiveRun {
         rcs_full_again,
         rcs_reverse,
         riser,
-        bridle
+        bridle,
+        opening  // a state trigger of the opening (Detection::event)
     };
     struct Detection {
         Found what = Found::none;
         double before = 0, after = 0;
+        int event = -1;  // Found::opening: the armed event's index
     };
 
     Detection detect(double t0, const StateVector& x0, const Evaluation& e0, double t1,
                      const StateVector& x1, const Evaluation& e1);
     void consider(Detection& best, Found what, const SignChange& c) {
-        if (best.what == Found::none || c.before < best.before) best = {what, c.before, c.after};
+        if (best.what == Found::none || c.before < best.before)
+            best = {what, c.before, c.after, -1};
     }
 
     void accept(double t1, const StateVector& x1, const Evaluation& e1, const StateVector& d1);
@@ -115,7 +120,7 @@ class AdaptiveRun {
         }
     }
     // Applies a state event found at the current time.
-    void apply_state_event(Found what);
+    void apply_state_event(Found what, int event);
     void switch_reaction_control(ReactionControlSwitch w);
     // Whether `w` would take back, at the instant it was made, the switch
     // made at the current time: the state then lies within the location's
@@ -172,6 +177,7 @@ class AdaptiveRun {
     std::size_t next_stop_index_ = 0;
     bool rcs_active_ = false;
     ReactionControlState rcs_{};
+    OpeningEvents opening_;
 
     // The current, accepted state.
     double t_ = 0;
@@ -197,6 +203,7 @@ class AdaptiveRun {
         double time = 0;   // where the step ends (before the event for riser and bridle)
         double after = 0;  // the first time on the other side
         int attempts = 0;
+        int event = -1;  // Found::opening: the armed event's index
     } target_;
 };
 
@@ -206,7 +213,7 @@ double AdaptiveRun<Stepper>::next_stop() const {
     if (next_stop_index_ < stops_.size()) stop = std::min(stop, stops_[next_stop_index_].time);
     if (rcs_active_) stop = std::min(stop, reaction_control_off_time(rcs_, rcs_params_));
     if (target_.active) stop = std::min(stop, target_.time);
-    return stop;
+    return std::min(stop, opening_.next_time());
 }
 
 template <typename Stepper>
@@ -276,6 +283,21 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
         diag_.check(t, probe);
         return probe;
     };
+    // The opening's state triggers (a disreef by altitude, q or load): they
+    // fire on a rise through zero from below within the step.
+    for (const int i : opening_.state_triggers()) {
+        const double ga = opening_.switching(i, t0, unpack(x0), e0);
+        const double gb = opening_.switching(i, t1, unpack(x1), e1);
+        if (!(ga < 0. && gb >= 0.)) continue;
+        auto g = [&](double t) {
+            const StateVector x = stepper_.state_at(t);
+            const Evaluation& e = probe_at(t);
+            return fault_of(e) ? -1e-300 : opening_.switching(i, t, unpack(x), e);
+        };
+        const SignChange c = locate_sign_change(g, t0, t1, ga, gb, tol);
+        if (best.what == Found::none || c.before < best.before)
+            best = {Found::opening, c.before, c.after, i};
+    }
     if (riser_slack(e0) != riser_slack(e1)) {
         const double sign = riser_slack(e0) ? -1. : 1.;
         auto g = [&](double t) {
@@ -376,7 +398,12 @@ void AdaptiveRun<Stepper>::restart() {
 }
 
 template <typename Stepper>
-void AdaptiveRun<Stepper>::apply_state_event(Found what) {
+void AdaptiveRun<Stepper>::apply_state_event(Found what, int event) {
+    if (what == Found::opening) {
+        opening_.fire(event, t_, unpack(x_), e_, result_.events, true);
+        restart();
+        return;
+    }
     switch_reaction_control(switch_of(what));
 }
 
@@ -524,6 +551,7 @@ void AdaptiveRun<Stepper>::run() {
     sink_.begin();
     t_ = rc_.start_time;
     x_ = pack(initial_state(m_));
+    opening_.start(t_, unpack(x_), result_.events, true);
     if (rcs_active_) {
         rcs_ = update_reaction_control({}, x_[8], t_, rcs_params_, false);
         if (auto ev = reaction_control_event(t_, {}, rcs_, rcs_params_, true))
@@ -635,7 +663,7 @@ void AdaptiveRun<Stepper>::run() {
         const Detection d = detect(t_, x_, e_, t1, x1, e1);
         const double dwell_end = t_ + kDwellTolerances * tol;
         if (dwell_needed_ && t1 > dwell_end && (d.what == Found::none || d.before > dwell_end)) {
-            target_ = {true, Found::none, dwell_end, dwell_end, 1};
+            target_ = {true, Found::none, dwell_end, dwell_end, 1, -1};
             h_ = h;
             continue;
         }
@@ -651,7 +679,7 @@ void AdaptiveRun<Stepper>::run() {
             // step-size control), and the step tried again.
             target_ = {};
             h_ = h;
-            apply_state_event(d.what);
+            apply_state_event(d.what, d.event);
             continue;
         }
         if (d.what != Found::none && t1 - d.before > tol &&
@@ -666,7 +694,8 @@ void AdaptiveRun<Stepper>::run() {
                 target_ = {};
                 hop(d.after);
             } else {
-                target_ = {true, d.what, tether_event ? d.before : d.after, d.after, attempts};
+                target_ = {true,    d.what,   tether_event ? d.before : d.after,
+                           d.after, attempts, d.event};
             }
             h_ = h;  // the step was accurate; it only went too far
             continue;
@@ -695,8 +724,10 @@ void AdaptiveRun<Stepper>::run() {
             finish(EndReason::end_altitude);
             break;
         } else if (what != Found::none) {
-            apply_state_event(what);
+            apply_state_event(what, d.what != Found::none ? d.event : reached.event);
         }
+        // The opening's time events reached (cutters, the drag area's corners).
+        if (opening_.apply_due(t_, unpack(x_), e_, false, result_.events, true)) restart();
         // Known stops reached.
         while (next_stop_index_ < stops_.size() && stops_[next_stop_index_].time <= t_) {
             const Stop& s = stops_[next_stop_index_++];

@@ -17,6 +17,7 @@
 #include "paraload/integrate/legacy_rk4_1973.hpp"
 #include "paraload/integrate/rk4_stability.hpp"
 #include "paraload/integrate/state_vector.hpp"
+#include "paraload/run/opening_events.hpp"
 #include "paraload/run/print_schedule.hpp"
 #include "paraload/run/row_sink.hpp"
 #include "paraload/run/run_diagnostics.hpp"
@@ -37,9 +38,9 @@ class Sequence {
         ++evaluations_;
         ++print_evaluations_;
         if (listing_)
-            evaluate_listing_call(m_, t, s, memory_, e);
+            evaluate_listing_call(m_, t, s, memory_, e, opening_);
         else
-            evaluate(m_, t, s, rcs_, e);
+            evaluate(m_, t, s, rcs_, e, opening_);
     }
 
     // The reaction control's phase, once per step (pure sequence only).
@@ -57,7 +58,7 @@ class Sequence {
         if (listing_) {
             legacy_rk4_1973_step(s, t, dt, [&](State& st, double ts) -> Acceleration {
                 ++evaluations_;
-                evaluate_listing_call(m_, ts, st, memory_, scratch_);
+                evaluate_listing_call(m_, ts, st, memory_, scratch_, opening_);
                 check(ts, st, scratch_, stage++ == 0);
                 return scratch_.acceleration;
             });
@@ -67,13 +68,16 @@ class Sequence {
         auto system = [&](const StateVector& xv, StateVector& dxdt, double ts) {
             ++evaluations_;
             const State st = unpack(xv);
-            evaluate(m_, ts, st, rcs_, scratch_);
+            evaluate(m_, ts, st, rcs_, scratch_, opening_);
             check(ts, st, scratch_, stage++ == 0);
             dxdt = derivative(st, scratch_.acceleration);
         };
         stepper_.do_step(system, x, t, dt);
         s = unpack(x);
     }
+
+    // The opening's state the evaluations read (null: the table).
+    void set_opening(const OpeningState* opening) { opening_ = opening; }
 
     long evaluations() const { return evaluations_; }
     long print_evaluations() const { return print_evaluations_; }
@@ -89,6 +93,7 @@ class Sequence {
     bool listing_;
     CallMemory memory_;
     ReactionControlState rcs_{};
+    const OpeningState* opening_ = nullptr;
     Evaluation scratch_{};
     boost::numeric::odeint::runge_kutta4<StateVector> stepper_;
     long evaluations_ = 0;
@@ -163,6 +168,12 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
 
     State s = initial_state(m);
     double t = rc.start_time;
+    // Inflation by stages: its events at step resolution, applied at each
+    // accepted state (the drag area is continuous through them, so the
+    // step's first stage, evaluated before, is the same on either side).
+    OpeningEvents opening(m);
+    opening.start(t, s, result.events, false);
+    seq.set_opening(opening.state());
     double dt = rc.step1;
     int every = rc.print_every1;
     // The pure sequence counts steps within each step size, so its times
@@ -208,6 +219,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                         reaction_control_event(ts, was_rcs, rcs, m.input.reaction_control, false))
                     result.events.push_back(*ev_rc);
             }
+            opening.apply_due(ts, st, ev, true, result.events, false);
             have_previous = true;
             was_slack = slack;
             was_configuration = ev.tether.configuration;

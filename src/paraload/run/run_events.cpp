@@ -101,9 +101,11 @@ std::vector<Stop> known_stops(const Model& m) {
     const RunControl& rc = c.run;
     std::vector<Stop> out;
     const InflationSchedule& inf = c.decelerator.inflation;
-    for (const auto& [time, index] :
-         table_corners(inf.time, {&inf.area, &inf.added_mass, &inf.pitch_inertia}, rc.start_time,
-                       rc.end_time))
+    // Under inflation by stages the table is not read: no corners of it.
+    const std::vector<double> no_table;
+    for (const auto& [time, index] : table_corners(m.opening ? no_table : inf.time,
+                                                   {&inf.area, &inf.added_mass, &inf.pitch_inertia},
+                                                   rc.start_time, rc.end_time))
         out.push_back(
             {time, EventKind::inflation_breakpoint,
              "inflation table corner TTI(" + std::to_string(index) + ") = " + fmt(time) + " s"});

@@ -21,6 +21,8 @@
 
 #include "paraload/io/case/toml_library.hpp"
 
+#include "paraload/inflation/opening_input.hpp"
+
 #include "paraload/input/schema.hpp"
 #include "paraload/input/units.hpp"
 #include "paraload/input/validation.hpp"
@@ -189,7 +191,10 @@ class RunReader {
         read_scalars(c, "forebody.", "forebody.aero.");
         read_aero(c.forebody.aero, "forebody");
         read_scalars(c, "decelerator.", "decelerator.deck_only.");
-        read_decelerator_tables(c.decelerator);
+        const bool staged = given("decelerator.opening");
+        const bool table_given = given("decelerator.inflation");
+        read_decelerator_tables(c.decelerator, !staged || table_given);
+        read_opening(c.decelerator);
         read_scalars(c, "decelerator.deck_only.");
         read_scalars(c, "riser.");
         read_spring_constant(c.riser);
@@ -200,6 +205,15 @@ class RunReader {
         read_scalars(c, "initial.");
         read_scalars(c, "run.");
         c.origin = {file_, run_number_, layers_.front().line > 0 ? layers_.front().line : 1};
+        if (staged && !table_given) {
+            // Inflation by stages without a table: a one-point table, not
+            // read by the dynamics, stands in for the listing's echo and the
+            // checks that read it (its added mass 0, the least there is).
+            InflationSchedule& inf = c.decelerator.inflation;
+            const double inertia =
+                c.decelerator.opening ? c.decelerator.opening->pitch_inertia : 1.;
+            inf = {{c.run.start_time}, {0.}, {0.}, {inertia > 0. ? inertia : 1.}};
+        }
         validate(c);
         return run;
     }
@@ -312,6 +326,20 @@ class RunReader {
         if (const auto* b = l.node->as_boolean()) return b->get();
         add(l.line, l.display, "expected true or false, found " + describe(*l.node));
         return std::nullopt;
+    }
+
+    // Whether a layer holds `path`, without making it a known key.
+    bool given(std::string_view path) const {
+        const auto parts = split(path);
+        for (const Layer& layer : layers_) {
+            const toml::node* n = layer.table;
+            for (const auto part : parts) {
+                const auto* t = n ? n->as_table() : nullptr;
+                n = t ? t->get(part) : nullptr;
+            }
+            if (n) return true;
+        }
+        return false;
     }
 
     bool present(std::string_view path) {
@@ -683,12 +711,13 @@ class RunReader {
         a.damping_moment = table("damping_moment");
     }
 
-    void read_decelerator_tables(Decelerator& d) {
+    // `table_required`: false under inflation by stages without a table.
+    void read_decelerator_tables(Decelerator& d, bool table_required) {
         auto& inf = d.inflation;
-        inf.time = series("decelerator.inflation.time");
-        inf.area = series("decelerator.inflation.area");
-        inf.added_mass = series("decelerator.inflation.added_mass");
-        inf.pitch_inertia = series("decelerator.inflation.pitch_inertia");
+        inf.time = series("decelerator.inflation.time", table_required);
+        inf.area = series("decelerator.inflation.area", table_required);
+        inf.added_mass = series("decelerator.inflation.added_mass", table_required);
+        inf.pitch_inertia = series("decelerator.inflation.pitch_inertia", table_required);
         same_length("decelerator.inflation", "time", inf.time.size(),
                     {{"area", &inf.area},
                      {"added_mass", &inf.added_mass},
@@ -715,6 +744,295 @@ class RunReader {
             return;
         }
         same_length("gust", "time", g.x.size(), {{"velocity", &g.y}});
+    }
+
+    // --- decelerator.opening: inflation by stages ----------------------------
+    //
+    // An optional table with an array of stage tables; not rows of the input
+    // schema (which holds one value or column per row), so read here with
+    // the same forms of value and message (docs/case-format.md).
+
+    // A quantity of `dim` at `n` (a number in SI or a string with a unit;
+    // dynamic pressures: a number in Pa or a string in Pa, kPa, N/m^2,
+    // lbf/ft^2), inside [low, high] (`low_open`: > low).
+    std::optional<double> opening_value(const toml::node* n, const std::string& display,
+                                        Dimension dim, bool pressure, double low, double high,
+                                        bool low_open, int fallback_line) {
+        const std::string unit_text = pressure ? "Pa" : std::string(si_unit(dim));
+        const std::string expected =
+            pressure ? std::string(
+                           "a dynamic pressure (a number in Pa, or a string such as "
+                           "\"5 kPa\")")
+                     : expected_quantity(dim);
+        if (n == nullptr) {
+            add(fallback_line, display,
+                "expected " + expected + ", found no value (the key is required)");
+            return std::nullopt;
+        }
+        std::optional<double> v = number_of(*n);
+        if (!v && n->as_string()) {
+            const std::string& text = n->as_string()->get();
+            if (pressure) {
+                static const std::pair<const char*, double> kUnits[] = {
+                    {"Pa", 1.}, {"kPa", 1000.}, {"N/m^2", 1.}, {"lbf/ft^2", 47.88025898}};
+                double number = 0;
+                const auto start = text.find_first_not_of(' ');
+                const char* b = text.data() + (start == std::string::npos ? text.size() : start);
+                const auto r = std::from_chars(b, text.data() + text.size(), number);
+                std::string unit(r.ptr, text.data() + text.size());
+                unit.erase(0, unit.find_first_not_of(' '));
+                unit.erase(unit.find_last_not_of(' ') + 1);
+                if (r.ec == std::errc())
+                    for (const auto& [name, factor] : kUnits)
+                        if (unit == name) v = number * factor;
+                if (!v) {
+                    add(line_of(*n), display, "expected " + expected + ", found " + describe(*n));
+                    return std::nullopt;
+                }
+            } else {
+                const auto q = parse_quantity(text, dim);
+                if (!q.si) {
+                    add(line_of(*n), display, q.error);
+                    return std::nullopt;
+                }
+                v = q.si;
+            }
+        }
+        if (!v) {
+            add(line_of(*n), display, "expected " + expected + ", found " + describe(*n));
+            return std::nullopt;
+        }
+        if (!std::isfinite(*v) || (low_open ? !(*v > low) : !(*v >= low)) || !(*v <= high)) {
+            add(line_of(*n), display,
+                "expected " + expected + " " + (low_open ? "> " : "in [") + shortest(low) +
+                    (low_open ? ", <= " : ", ") + shortest(high) + (low_open ? "" : "]") + " " +
+                    unit_text + ", found " + shortest(*v) + " " + unit_text);
+            return std::nullopt;
+        }
+        return v;
+    }
+
+    void opening_table_keys(const toml::table& t, const std::string& display,
+                            std::initializer_list<std::string_view> keys) {
+        for (auto&& [k, node] : t) {
+            const std::string key(k.str());
+            if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+            std::string list;
+            for (std::string_view name : keys)
+                list += (list.empty() ? "" : ", ") + std::string(name);
+            add(static_cast<int>(k.source().begin.line), display + "." + clip(key),
+                "expected a key of " + display + " (" + list + "), found the unknown key \"" +
+                    clip(key) + "\"");
+        }
+    }
+
+    std::optional<bool> opening_flag(const toml::table& t, const char* key,
+                                     const std::string& display) {
+        const toml::node* n = t.get(key);
+        if (n == nullptr) return std::nullopt;
+        if (const auto* b = n->as_boolean()) return b->get();
+        add(line_of(*n), display + "." + key, "expected true or false, found " + describe(*n));
+        return std::nullopt;
+    }
+
+    // One disreef trigger: a table with one key naming the quantity.
+    void read_trigger(const toml::node& n, const std::string& display,
+                      std::vector<DisreefTrigger>& out) {
+        using Q = DisreefTrigger::Quantity;
+        struct Kind {
+            const char* key;
+            Q quantity;
+            bool below;
+            Dimension dim;
+            bool pressure;
+            double low, high;
+        };
+        static const Kind kKinds[] = {
+            {"time_from_line_stretch", Q::time_from_line_stretch, false, Dimension::time, false, 0,
+             1e5},
+            {"time", Q::time, false, Dimension::time, false, -1e5, 1e5},
+            {"altitude_below", Q::altitude, true, Dimension::length, false, -5000, 700000},
+            {"altitude_above", Q::altitude, false, Dimension::length, false, -5000, 700000},
+            {"dynamic_pressure_below", Q::dynamic_pressure, true, Dimension::dimensionless, true, 0,
+             1e8},
+            {"dynamic_pressure_above", Q::dynamic_pressure, false, Dimension::dimensionless, true,
+             0, 1e8},
+            {"load_below", Q::load, true, Dimension::force, false, 0, 1e9},
+            {"load_above", Q::load, false, Dimension::force, false, 0, 1e9},
+        };
+        const std::string expected =
+            "a trigger: a table with one of time_from_line_stretch, time, altitude_below, "
+            "altitude_above, dynamic_pressure_below, dynamic_pressure_above, load_below, "
+            "load_above (such as { time_from_line_stretch = \"10 s\" })";
+        const auto* t = n.as_table();
+        if (t == nullptr || t->size() != 1) {
+            add(line_of(n), display,
+                "expected " + expected + ", found " + describe(n) +
+                    (t ? " of " + std::to_string(t->size()) + " keys" : ""));
+            return;
+        }
+        const auto first = t->begin();
+        const toml::key& k = first->first;
+        const toml::node& value = first->second;
+        for (const Kind& kind : kKinds) {
+            if (k.str() != kind.key) continue;
+            const auto v = opening_value(&value, display + "." + kind.key, kind.dim, kind.pressure,
+                                         kind.low, kind.high, false, line_of(n));
+            if (v) out.push_back({kind.quantity, kind.below, *v});
+            return;
+        }
+        add(static_cast<int>(k.source().begin.line), display + "." + clip(k.str()),
+            "expected " + expected + ", found the unknown key \"" + clip(k.str()) + "\"");
+    }
+
+    void read_opening(Decelerator& d) {
+        const Lookup l = find("decelerator.opening");
+        if (l.node == nullptr) return;
+        const std::string at = l.display;
+        const auto* t = l.node->as_table();
+        if (t == nullptr) {
+            add(l.line, at,
+                "expected a table of keys (a [decelerator.opening] section), found " +
+                    describe(*l.node));
+            return;
+        }
+        opening_table_keys(
+            *t, at,
+            {"nominal_diameter", "initial_drag_area", "pitch_inertia", "projected_diameter_ratio",
+             "depth_ratio", "apparent_mass_coefficient", "include_enclosed_air", "stages"});
+        OpeningModel o;
+        const int line = l.line;
+        auto value = [&](const toml::table& tab, const char* key, const std::string& where,
+                         Dimension dim, double low, double high, bool low_open,
+                         std::optional<double> fallback, int table_line, bool& ok) {
+            const toml::node* n = tab.get(key);
+            if (n == nullptr && fallback) return *fallback;
+            const auto v =
+                opening_value(n, where + "." + key, dim, false, low, high, low_open, table_line);
+            if (!v) ok = false;
+            return v.value_or(0.);
+        };
+        bool ok = true;
+        o.nominal_diameter = value(*t, "nominal_diameter", at, Dimension::length, 0, 1000, true,
+                                   std::nullopt, line, ok);
+        o.initial_drag_area =
+            value(*t, "initial_drag_area", at, Dimension::area, 0, 1e5, false, 0., line, ok);
+        o.pitch_inertia = value(*t, "pitch_inertia", at, Dimension::inertia, 0, 1e12, true,
+                                std::nullopt, line, ok);
+        o.projected_diameter_ratio = value(*t, "projected_diameter_ratio", at,
+                                           Dimension::dimensionless, 0, 2, true, 0.67, line, ok);
+        o.depth_ratio =
+            value(*t, "depth_ratio", at, Dimension::dimensionless, 0, 10, true, 1., line, ok);
+        o.apparent_mass_coefficient = value(*t, "apparent_mass_coefficient", at,
+                                            Dimension::dimensionless, 0, 10, false, 1., line, ok);
+        if (const auto f = opening_flag(*t, "include_enclosed_air", at))
+            o.include_enclosed_air = *f;
+        const toml::node* stages = t->get("stages");
+        const auto* array = stages ? stages->as_array() : nullptr;
+        if (array == nullptr || array->empty()) {
+            add(stages ? line_of(*stages) : line, at + ".stages",
+                "expected an array of stage tables ([[decelerator.opening.stages]] entries, the "
+                "last full open), found " +
+                    (stages ? (array ? std::string("an empty array") : describe(*stages))
+                            : std::string("no value (the key is required)")));
+            return;
+        }
+        std::vector<int> stage_lines;
+        for (std::size_t i = 0; i < array->size(); ++i) {
+            const toml::node& e = *array->get(i);
+            const std::string where = at + ".stages[" + std::to_string(i + 1) + "]";
+            const auto* st = e.as_table();
+            if (st == nullptr) {
+                add(line_of(e), where, "expected a stage table, found " + describe(e));
+                ok = false;
+                continue;
+            }
+            const int sl = line_of(e);
+            stage_lines.push_back(sl);
+            opening_table_keys(
+                *st, where,
+                {"drag_area", "fill_constant", "fill_constant_to", "velocity_exponent",
+                 "growth_exponent", "overinflation", "deflation_time", "skipped", "disreef"});
+            OpeningStage s;
+            s.drag_area =
+                value(*st, "drag_area", where, Dimension::area, 0, 1e5, true, std::nullopt, sl, ok);
+            s.fill_constant = value(*st, "fill_constant", where, Dimension::dimensionless, 0, 1000,
+                                    true, std::nullopt, sl, ok);
+            if (const toml::node* n = st->get("fill_constant_to")) {
+                const auto* text = n->as_string();
+                if (text && (text->get() == "steady" || text->get() == "peak")) {
+                    s.fill_to_peak = text->get() == "peak";
+                } else {
+                    add(line_of(*n), where + ".fill_constant_to",
+                        "expected \"steady\" (n measured to the stage's steady drag area) or "
+                        "\"peak\" (to its overinflation peak), found " +
+                            describe(*n));
+                    ok = false;
+                }
+            }
+            s.velocity_exponent = value(*st, "velocity_exponent", where, Dimension::dimensionless,
+                                        0, 3, false, 1., sl, ok);
+            s.growth_exponent = value(*st, "growth_exponent", where, Dimension::dimensionless, 0,
+                                      20, true, 2., sl, ok);
+            s.overinflation = value(*st, "overinflation", where, Dimension::dimensionless, 1, 5,
+                                    false, 1., sl, ok);
+            s.deflation_time =
+                value(*st, "deflation_time", where, Dimension::time, 0, 1e5, false, 0., sl, ok);
+            if (const auto f = opening_flag(*st, "skipped", where)) s.skipped = *f;
+            if (const toml::node* n = st->get("disreef")) {
+                const std::size_t before = problems.size();
+                if (const auto* list = n->as_array()) {
+                    for (std::size_t k = 0; k < list->size(); ++k)
+                        read_trigger(*list->get(k),
+                                     where + ".disreef[" + std::to_string(k + 1) + "]", s.disreef);
+                } else {
+                    read_trigger(*n, where + ".disreef", s.disreef);
+                }
+                if (problems.size() != before) ok = false;
+            }
+            o.stages.push_back(std::move(s));
+        }
+        if (!ok) return;
+        // The relations between the inputs, at the stage's line.
+        bool related = true;
+        double previous = o.initial_drag_area;
+        std::string previous_name = "initial_drag_area";
+        for (std::size_t i = 0; i < o.stages.size(); ++i) {
+            const OpeningStage& s = o.stages[i];
+            const std::string where = at + ".stages[" + std::to_string(i + 1) + "]";
+            const bool last = i + 1 == o.stages.size();
+            if (!s.skipped && s.drag_area < previous) {
+                add(stage_lines[i], where + ".drag_area",
+                    "expected a steady drag area >= " + shortest(previous) + " m^2 (that of " +
+                        previous_name + ": the stages open in order), found " +
+                        shortest(s.drag_area) + " m^2");
+                related = false;
+            }
+            if (!s.skipped && s.drag_area >= previous) {
+                previous = s.drag_area;
+                previous_name = "stages[" + std::to_string(i + 1) + "]";
+            }
+            if (last && s.skipped) {
+                add(stage_lines[i], where + ".skipped",
+                    "expected the last stage (full open) not skipped, found skipped = true");
+                related = false;
+            }
+            if (!last && !s.skipped && s.disreef.empty()) {
+                add(stage_lines[i], where + ".disreef",
+                    "expected a disreef trigger for a reefed stage (every stage but the last, "
+                    "such as disreef = { time_from_line_stretch = \"10 s\" }), found none");
+                related = false;
+            }
+        }
+        // Anything else the component refuses.
+        if (related)
+            for (const std::string& message : check_opening_input(o)) {
+                related = false;
+                const std::string field = message.substr(0, message.find(':'));
+                add(line, at + "." + field,
+                    "expected " + message.substr(field.size() + 2) + ", found otherwise");
+            }
+        if (related) d.opening = std::move(o);
     }
 
     // --- validate_case(), in key paths --------------------------------------

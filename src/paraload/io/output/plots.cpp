@@ -316,6 +316,7 @@ PlotData plot_data(const RunResult& result, const Case& c) {
         d.THEDDE.push_back(b.pitch_rate_deg);
         d.GAMDEG.push_back(b.flight_path_deg);
         d.ALPDEG.push_back(b.angle_of_attack_deg);
+        if (c.decelerator.opening) d.CAAP.push_back(b.decel_drag_area);
     }
     d.peak_tension = result.peak_tension;
     d.peak_tension_time = result.peak_tension_time;
@@ -403,9 +404,27 @@ std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
          std::max(300, o.png_height / 2),
          true},
     };
-    for (const Figure& f : figures) {
+    std::vector<std::pair<Figure, std::string>> drawn;
+    for (const Figure& f : figures) drawn.emplace_back(f, dat_name);
+    if (!d.CAAP.empty() && d.CAAP.size() == rows) {
+        std::string opening = "# paraload plot data, run " + std::to_string(d.run_number) +
+                              ": inflation by stages\n# T CAAP TENS\n# [s] [m2] [N]\n";
+        for (std::size_t r = 0; r < rows; ++r)
+            opening +=
+                shortest(d.T[r]) + ' ' + shortest(d.CAAP[r]) + ' ' + shortest(d.TENS[r]) + '\n';
+        const std::string name = run + "_opening.dat";
+        write_file(root / name, opening);
+        written.push_back((root / name).string());
+        drawn.emplace_back(Figure{run + "_opening",
+                                  "drag area and riser tension (inflation by stages)",
+                                  {{2, "Drag area [m²]"}, {3, label_of("TENS")}},
+                                  std::max(500, o.png_height * 2 / 3),
+                                  false},
+                           name);
+    }
+    for (const auto& [f, data] : drawn) {
         const std::string gp = f.stem + ".gp";
-        write_file(root / gp, script(f, d, dat_name, t0, t1, o));
+        write_file(root / gp, script(f, d, data, t0, t1, o));
         written.push_back((root / gp).string());
         // So that an image left by an earlier run cannot pass for this one's.
         for (const char* ext : {".svg", ".png"}) fs::remove(root / (f.stem + ext), ec);

@@ -48,6 +48,10 @@ struct PlotData {
     // The peak riser tension over every step and its time (RunResult); when
     // absent, the tension figure marks the largest printed TENS.
     std::optional<double> peak_tension, peak_tension_time;
+    // Inflation by stages (decelerator.opening) only: the drag area CAAP
+    // [m^2] per printed block, drawn with the tension in DIR/runN_opening.*
+    // (its own runN_opening.dat: T CAAP TENS). Empty otherwise.
+    std::vector<double> CAAP;
 };
 
 // The columns of PlotData, in the .dat file's order.

@@ -1,0 +1,26 @@
+// The case's [decelerator.opening] (case.hpp's OpeningModel, plain inputs)
+// as the opening component's own structs: the stage sequence from line
+// stretch and the canopy's shape for its air mass.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "paraload/case.hpp"
+#include "paraload/inflation/canopy_air_mass.hpp"
+#include "paraload/inflation/opening_phases.hpp"
+
+namespace paraload {
+
+// The sequence starts at line stretch (the 1973 start): no deploy triggers,
+// no extraction time, no release.
+OpeningSequence opening_sequence(const OpeningModel& input);
+
+// The momentum force is not wired into the model yet: always off.
+CanopyShape opening_canopy_shape(const OpeningModel& input);
+
+// Problems with the inputs, each naming its field relative to
+// `decelerator.opening` ("stages[2].overinflation: ..."; stages from 1).
+std::vector<std::string> check_opening_input(const OpeningModel& input);
+
+}  // namespace paraload
