@@ -15,6 +15,7 @@
 #include "paraload/inflation/inflation_schedule.hpp"
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/run/run_control.hpp"
+#include "paraload/run/run_summary.hpp"
 
 namespace paraload {
 namespace {
@@ -235,6 +236,37 @@ TEST(OpeningModel, InfiniteMassReachesOverinflationAtTheFillTime) {
             reached = a.t + (1 - ka) / (kb - ka) * (b.t - a.t);
         }
     EXPECT_NEAR(reached, tf, 1e-9);
+}
+
+// The summary's phases: one per stage and the steady end, each starting at
+// its event, their peaks within the run's.
+TEST(OpeningModel, SummaryListsThePhases) {
+    const CaseFile f = read_case_file(kExamples + "/reefed_main.toml");
+    const Model m = build_model(f.runs.front().input, f.runs.front().options);
+    SummaryRecorder recorder(m);
+    const StepObserver obs = recorder.observer();
+    const RunResult r = run_case(m, 1, dopri5(), &obs);
+    const RunSummary s = recorder.finish(r, 0.);
+    ASSERT_EQ(s.phases.size(), 4u);
+    const char* names[] = {"reefed stage 1", "reefed stage 2", "full open", "steady"};
+    const auto starts = of_kind(r, EventKind::opening_stage);
+    const auto steady = of_kind(r, EventKind::opening_steady);
+    ASSERT_EQ(starts.size(), 3u);
+    ASSERT_EQ(steady.size(), 1u);
+    double largest = 0;
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(s.phases[i].name, names[i]);
+        EXPECT_EQ(s.phases[i].start, i < 3 ? starts[i]->time : steady[0]->time);
+        EXPECT_GE(s.phases[i].tension.time, s.phases[i].start);
+        if (i < 3) {
+            EXPECT_LE(s.phases[i].tension.time, s.phases[i + 1].start);
+        }
+        largest = std::max(largest, s.phases[i].tension.magnitude);
+    }
+    // The phases see the accepted states; the run's peak is located between them.
+    EXPECT_LE(largest, r.peak_tension);
+    EXPECT_GT(largest, 0.999 * r.peak_tension);
+    EXPECT_EQ(s.phases[0].tension.magnitude, largest);  // the first stage's opening shock
 }
 
 // The case without an opening runs the table exactly as before: the opening

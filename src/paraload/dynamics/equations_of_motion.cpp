@@ -87,6 +87,12 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
                               c.decelerator.opening->pitch_inertia, ca0);
         out.inflation = o.state;
         out.decel_drag_area_at_zero_incidence = o.drag_area;
+        out.opening_phase = static_cast<int>(call.opening->phase);
+        out.opening_stage = call.opening->stage;
+        out.opening_stage_start =
+            call.opening->phase == OpeningPhase::steady
+                ? call.opening->stage_start.time + call.opening->timing.end_time
+                : call.opening->stage_start.time;
     } else {
         out.inflation = inflation_at(c.decelerator.inflation, t);
         if (out.inflation.out_of_range) out.out_of_range |= kInflationTime;

@@ -46,7 +46,11 @@ struct Evaluation {
     double torque = 0;             // TORQ
     InflationState inflation{};
     double decel_drag_area_at_zero_incidence = 0;  // the opening's S [m^2]; 0 under the table
-    double decel_mass = 0;                         // MP with added mass
+    // The opening's phase and stage the evaluation read (-1: none, the table).
+    int opening_phase = -1;  // OpeningPhase as an int
+    int opening_stage = -1;
+    double opening_stage_start = 0;  // [s], when that stage started
+    double decel_mass = 0;           // MP with added mass
     TetherSolution tether{};
     Attitudes attitudes{};
     bool singular = false;  // the forebody's mass matrix had no usable pivot

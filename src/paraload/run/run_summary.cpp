@@ -70,6 +70,32 @@ void SummaryRecorder::on_step(double t, const State& s, const Evaluation& e) {
     update(partial_.tension, e.tether.tension, t);
     update(partial_.axial_load, (a.forebody.x * att.cos_pitch + a.forebody.z * att.sin_pitch) / g,
            t);
+    if (e.opening_phase >= 0) {
+        // A new phase at the first state that reads it; its start is the
+        // event's own time.
+        const bool steady = e.opening_phase == static_cast<int>(OpeningPhase::steady);
+        const int key = steady ? -2 : e.opening_stage;
+        if (partial_.phases.empty() || phase_key_ != key) {
+            phase_key_ = key;
+            const bool last =
+                model_.opening &&
+                e.opening_stage + 1 == static_cast<int>(model_.opening->canopy.stages.size());
+            partial_.phases.push_back({steady ? "steady"
+                                       : last
+                                           ? "full open"
+                                           : "reefed stage " + std::to_string(e.opening_stage + 1),
+                                       e.opening_stage_start,
+                                       {},
+                                       {},
+                                       {}});
+        }
+        PhaseSummary& p = partial_.phases.back();
+        update(p.tension, e.tether.tension, t);
+        update(p.axial_load, (a.forebody.x * att.cos_pitch + a.forebody.z * att.sin_pitch) / g, t);
+        update(p.decel_axial_load,
+               (a.decelerator.x * att.cos_decel_pitch + a.decelerator.z * att.sin_decel_pitch) / g,
+               t);
+    }
     update(partial_.normal_load, (a.forebody.z * att.cos_pitch - a.forebody.x * att.sin_pitch) / g,
            t);
     update(partial_.decel_axial_load,

@@ -63,6 +63,16 @@ struct RiserSlackInterval {
     bool open_at_end = false;
 };
 
+// One phase of the opening under inflation by stages (decelerator.opening):
+// "reefed stage 1", ..., "full open" (the last stage filling), "steady".
+struct PhaseSummary {
+    std::string name;
+    double start = 0;       // [s]
+    Peak tension;           // TENS [N]
+    Peak axial_load;        // NA [g], forebody
+    Peak decel_axial_load;  // NAP [g]
+};
+
 struct RunSummary {
     int run_number = 1;
     std::string title;  // the HEADER card, trailing blanks removed
@@ -104,7 +114,8 @@ struct RunSummary {
     long observed_states = 0;
     double wall_time = 0;  // [s]
     std::vector<Diagnostic> diagnostics;
-    std::vector<Event> events;  // RunResult::events, in time order
+    std::vector<Event> events;         // RunResult::events, in time order
+    std::vector<PhaseSummary> phases;  // empty under the table model
 };
 
 class SummaryRecorder : public Recorder {
@@ -130,6 +141,7 @@ class SummaryRecorder : public Recorder {
     RunSummary partial_;
     long observed_ = 0;
     bool bridle_open_ = false, riser_open_ = false;
+    int phase_key_ = -1;  // the opening's stage of the current phase (-2: steady)
     double last_time_ = 0;
     bool have_last_finite_ = false;
     double last_finite_time_ = 0, last_finite_altitude_ = 0, last_finite_range_ = 0;

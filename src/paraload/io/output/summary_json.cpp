@@ -84,6 +84,20 @@ Json run_json(const RunSummary& s) {
                           {"description", e.description},
                           {"located", e.located}});
     j["events"] = std::move(events);
+    if (!s.phases.empty()) {
+        // Inflation by stages only: the table model's summary is as before.
+        Json phases = Json::array();
+        for (const PhaseSummary& p : s.phases) {
+            Json ph;
+            ph["name"] = p.name;
+            ph["start_time_s"] = number(p.start);
+            put_peak(ph, "peak_tension", "N", p.tension, false);
+            put_peak(ph, "peak_axial_load", "g", p.axial_load, true);
+            put_peak(ph, "decelerator_peak_axial_load", "g", p.decel_axial_load, true);
+            phases.push_back(std::move(ph));
+        }
+        j["phases"] = std::move(phases);
+    }
     return j;
 }
 
