@@ -238,6 +238,27 @@ TEST(OpeningModel, InfiniteMassReachesOverinflationAtTheFillTime) {
     EXPECT_NEAR(reached, tf, 1e-9);
 }
 
+// A cutter at 0 s fires at the start: the second stage starts at once,
+// from the initial drag area and at the initial airspeed.
+TEST(OpeningModel, CutterAtTheStartFiresAtOnce) {
+    std::string text = read_text(kExamples + "/reefed_main.toml");
+    text = replaced(text, "disreef = { time_from_line_stretch = \"10 s\" }",
+                    "disreef = { time_from_line_stretch = 0 }");
+    text = replaced(text, "end_time = \"45 s\"", "end_time = \"5 s\"");
+    const CaseFile f = parse_case_toml(text, "zero.toml");
+    for (const auto& settings : {dopri5(), IntegratorSettings{}}) {
+        const Observed r = run(f.runs.front(), settings);
+        const auto stages = of_kind(r.result, EventKind::opening_stage);
+        ASSERT_EQ(stages.size(), 2u);
+        EXPECT_EQ(stages[1]->time, 0.);
+        EXPECT_NE(stages[1]->description.find("stage 2 of 3 from S = 1.39355 m^2 at V = 187.452"),
+                  std::string::npos)
+            << stages[1]->description;
+        // t_f = 22.49 D0 sqrt((6000 - 15) / 17800) / 187.45 m/s = 3.2 s: S_2 by the end.
+        EXPECT_NEAR(r.steps.back().drag_area, 6000 * kFt2, 1e-9 * 6000 * kFt2);
+    }
+}
+
 // The summary's phases: one per stage and the steady end, each starting at
 // its event, their peaks within the run's.
 TEST(OpeningModel, SummaryListsThePhases) {

@@ -37,6 +37,8 @@ std::string stage_text(const OpeningSequence& seq, const OpeningState& s) {
 void OpeningEvents::start(double t, const State& s, std::vector<Event>& events, bool located) {
     if (!m_.opening) return;
     state_ = opening_start(m_, t, s);
+    start_sample_.altitude = s.decelerator.z;
+    start_sample_.airspeed = state_->stage_start.airspeed;
     events.push_back({t, EventKind::opening_stage,
                       "line stretch at the run's start" + stage_text(*m_.opening, *state_),
                       located});
@@ -55,9 +57,9 @@ void OpeningEvents::arm(double t, const State& s, const Evaluation* e, std::vect
     for (std::size_t i = 0; i < armed_.size(); ++i) {
         if (!armed_[i].time_only || fired_[i]) continue;
         if (armed_[i].switching(t, FlightSample{}) >= 0.) {
-            const Evaluation none{};
-            fire(static_cast<int>(i), t, s, e ? *e : none, events, located);
-            return;  // fire() re-arms when the state changed
+            fire_with(static_cast<int>(i), t, e ? flight_sample(s, *e) : start_sample_, s, e,
+                      events, located);
+            return;  // fire_with() re-arms when the state changed
         }
     }
 }
@@ -85,16 +87,21 @@ double OpeningEvents::switching(int i, double t, const State& s, const Evaluatio
 
 void OpeningEvents::fire(int i, double t, const State& s, const Evaluation& e,
                          std::vector<Event>& events, bool located) {
+    fire_with(i, t, flight_sample(s, e), s, &e, events, located);
+}
+
+void OpeningEvents::fire_with(int i, double t, const FlightSample& f, const State& s,
+                              const Evaluation* e, std::vector<Event>& events, bool located) {
     const OpeningEvent ev = armed_[i];  // arm() replaces armed_
     fired_[i] = true;
     if (!ev.action) {
         events.push_back({t, kind_of(ev.kind), ev.description, located});
         return;
     }
-    ev.action(t, flight_sample(s, e), *state_);
+    ev.action(t, f, *state_);
     events.push_back(
         {t, kind_of(ev.kind), ev.description + stage_text(*m_.opening, *state_), located});
-    arm(t, s, &e, events, located);
+    arm(t, s, e, events, located);
 }
 
 bool OpeningEvents::apply_due(double t, const State& s, const Evaluation& e, bool state_triggers,

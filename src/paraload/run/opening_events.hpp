@@ -44,8 +44,12 @@ class OpeningEvents {
               bool located);
 
   private:
+    // `e` null: at the start, before any evaluation (the start's sample).
     void arm(double t, const State& s, const Evaluation* e, std::vector<Event>& events,
              bool located);
+    void fire_with(int i, double t, const FlightSample& f, const State& s, const Evaluation* e,
+                   std::vector<Event>& events, bool located);
+    FlightSample start_sample_{};
     const Model& m_;
     std::optional<OpeningState> state_;
     std::vector<OpeningEvent> armed_;
