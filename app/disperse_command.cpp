@@ -12,9 +12,7 @@
 #include "commands.hpp"
 #include "disperse_mpi.hpp"
 #include "paraload/io/read_input_file.hpp"
-#include "paraload/study/case_runner.hpp"
-#include "paraload/study/study_case.hpp"
-#include "paraload/study/study_driver.hpp"
+#include "paraload/study/study_setup.hpp"
 #include "paraload/study/study_store.hpp"
 
 namespace paraload::app {
@@ -55,55 +53,24 @@ int disperse_command(const DisperseArgs& a) {
         std::cerr << "paraload disperse: " << a.input << ": " << why << '\n';
         return kExitBadInput;
     }
-    // As paraload rerun reads the study's stored text (study_case.hpp).
-    const study::StudyCase study_case = study::read_study_case(*text, a.input);
-    const study::Dispersions& dispersions = study_case.dispersions;
-    const std::uint64_t seed = a.seed ? *a.seed : dispersions.seed.value_or(1);
-    const study::Sampling sampling =
-        !a.sampling.empty() ? *study::sampling_from_name(a.sampling)
-                            : dispersions.sampling.value_or(study::Sampling::monte_carlo);
-
-    study::StudyInfo info;
-    info.case_text = *text;
-    info.options = "{\"command\": \"disperse\"}";
-    info.version = "0.1.0";
-    info.seed = seed;
-    info.case_count = a.cases;
-    info.sampling = std::string(study::sampling_name(sampling));
-    for (const study::DispersedInput& d : dispersions.inputs) info.inputs.push_back(d.path);
-    info.outputs = study::case_output_names();
-    // A slice of the indices into a database of its own (paraload merge joins them).
-    std::pair<std::uint64_t, std::uint64_t> range{0, a.cases};
-    if (a.shards > 0) {
-        range = study::shard_range(a.shard, a.shards, a.cases);
-        info.shard = std::to_string(a.shard) + "/" + std::to_string(a.shards);
-    }
+    const study::StudySetup setup =
+        study::set_up_study(*text, a.input, {a.cases, a.seed, a.sampling, a.shard, a.shards});
+    const study::StudyInfo& info = setup.info;
+    const auto& range = setup.range;
 
     try {
         // Under mpirun, two ranks or more: the study over the ranks.
         StudyProgressLine ranks_line;
-        if (const auto status =
-                disperse_on_mpi_ranks(a, info, study_case.nominal, dispersions, sampling, range,
-                                      [&](const study::StudyProgress& p) { ranks_line.update(p); }))
+        if (const auto status = disperse_on_mpi_ranks(
+                a, info, setup.study_case.nominal, setup.study_case.dispersions, setup.sampling,
+                range, [&](const study::StudyProgress& p) { ranks_line.update(p); }))
             return *status;
         study::StudyStore store(a.output, info);
-        const study::DispersionSampler sampler(dispersions, seed, a.cases, sampling);
-        const study::StudyCaseRunner runner(study_case.nominal, dispersions);
         StudyProgressLine line;
         study::StudyRunOptions options;
         options.threads = a.threads;
-        options.begin = range.first;
-        options.end = range.second;
         if (!a.quiet) options.progress = [&](const study::StudyProgress& p) { line.update(p); };
-        // An empty slice (more shards than cases) is an empty study; the
-        // driver's end 0 would mean every case.
-        const study::StudyProgress p =
-            range.first == range.second
-                ? study::StudyProgress{}
-                : study::run_study(
-                      store, sampler,
-                      [&](std::uint64_t, std::span<const double> draws) { return runner(draws); },
-                      options);
+        const study::StudyProgress p = study::run_set_up_study(store, setup, options);
         if (!a.quiet && a.shards > 0)
             std::cerr << a.output << ": shard " << info.shard << ", cases " << range.first << " to "
                       << range.second << " (exclusive) of " << a.cases << ": " << store.row_count()
