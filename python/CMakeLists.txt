@@ -10,7 +10,7 @@ pybind11_add_module(paraload_python MODULE NO_EXTRAS ${PARALOAD_PYTHON_SOURCES})
 set_target_properties(paraload_python PROPERTIES
   OUTPUT_NAME _paraload
   LIBRARY_OUTPUT_DIRECTORY ${PARALOAD_PYTHON_PACKAGE})
-target_link_libraries(paraload_python PRIVATE paraload_io)
+target_link_libraries(paraload_python PRIVATE paraload_io paraload_study)
 # The libraries' symbols kept inside the module: calls among them bind
 # directly, as in the command, instead of through the PLT a shared
 # object's exported (interposable) functions need (docs/python.md, "Speed").
@@ -47,7 +47,7 @@ set(python_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "MPLBACKEND=Agg" "PYTHON
 add_test(NAME python_module
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}" LABELS python)
-foreach(example run_sample sweep_stiffness)
+foreach(example run_sample sweep_stiffness dispersion_study)
   add_test(NAME python_example_${example}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
             ${CMAKE_CURRENT_BINARY_DIR}/example_output)

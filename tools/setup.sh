@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(cmake g++ make libeigen3-dev libboost-dev libcli11-dev libgtest-dev libtomlplusplus-dev nlohmann-json3-dev libsqlite3-dev gnuplot-nox clang-format libopenmpi-dev openmpi-bin
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib python3-distributed)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

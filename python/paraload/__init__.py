@@ -7,15 +7,18 @@ docs/python.md describes the module.
     case["decelerator.mass"] = "2500 kg"
     result = paraload.run(case, record="print")
     result.summary["peak_tension_N"], result.series["TENS"]
+    study = paraload.disperse("examples/sample_dispersion.toml", 100, threads=2)
+    study.cases["peak_tension_N"], study.report("report")
 """
 
 from . import _paraload
 from ._errors import InputError, NumericalFailure
-from ._paraload import Case, load, load_all, schema
+from ._paraload import Case, StudyError, load, load_all, schema
 from ._result import Result
+from ._study import Study, disperse
 
-__all__ = ["Case", "InputError", "NumericalFailure", "Quantity", "Result", "load", "load_all",
-           "run", "schema"]
+__all__ = ["Case", "InputError", "NumericalFailure", "Quantity", "Result", "Study", "StudyError",
+           "disperse", "load", "load_all", "run", "schema"]
 
 
 class Quantity(float):

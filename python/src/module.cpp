@@ -8,4 +8,5 @@ PYBIND11_MODULE(_paraload, m) {
     paraload::python::bind_errors(m);
     paraload::python::bind_case(m);
     paraload::python::bind_run(m);
+    paraload::python::bind_study(m);
 }
