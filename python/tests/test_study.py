@@ -1,6 +1,7 @@
 """paraload.disperse against `paraload disperse`: the same database, bit for
 bit, on threads and on a Dask LocalCluster; Study.cases, report and rerun."""
 
+import faulthandler
 import json
 import sqlite3
 import struct
@@ -142,13 +143,23 @@ def test_report_is_the_commands(command, tmp_path):
 def test_dask_workers_write_the_threaded_database(tmp_path):
     distributed = pytest.importorskip("distributed")
     threaded = paraload.disperse(EXAMPLE, 40, threads=2, db=tmp_path / "threads.db")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None, silence_logs=40) as cluster, \
-            distributed.Client(cluster, timeout="60s") as client:
-        study = paraload.disperse(EXAMPLE, 40, client=client, batch_size=8,
-                                  db=tmp_path / "dask.db")
-        assert len(client.scheduler_info()["workers"]) == 2
-        # The batches ran in the worker processes, which imported paraload to.
-        imported = client.run(lambda: "paraload._paraload" in __import__("sys").modules)
-        assert len(imported) == 2 and any(imported.values())
+    # A cluster that hangs ends the test run with the stacks, not the CI's time.
+    faulthandler.dump_traceback_later(300, exit=True)
+    try:
+        with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                      dashboard_address=None, silence_logs=40) as cluster, \
+                distributed.Client(cluster, timeout="60s") as client:
+            study = paraload.disperse(EXAMPLE, 40, client=client, batch_size=8,
+                                      db=tmp_path / "dask.db")
+            assert len(client.scheduler_info()["workers"]) == 2
+            # The batches ran in the worker processes, which imported paraload for them.
+            imported = client.run(lambda: "paraload._paraload" in __import__("sys").modules)
+            assert len(imported) == 2 and any(imported.values())
+            assert_same_study(threaded.db, study.db, 40)
+            # An interrupted study is completed on the cluster too.
+            with sqlite3.connect(study.db) as c:
+                c.execute("DELETE FROM cases WHERE case_index IN (0, 17, 39)")
+            paraload.disperse(EXAMPLE, 40, client=client, db=study.db)
+    finally:
+        faulthandler.cancel_dump_traceback_later()
     assert_same_study(threaded.db, study.db, 40)
