@@ -19,3 +19,31 @@ def command():
     if not path:
         pytest.skip("PARALOAD_COMMAND is not set (ctest sets it)")
     return path
+
+
+def assert_runs_without_the_gil(call):
+    """Runs `call` on another thread while this one keeps running Python.
+
+    With the GIL held through the call, this thread could not run until it
+    returned: the test sees no ticks in the middle half of the call's time.
+    """
+    import threading
+    import time
+
+    window = {}
+
+    def worker():
+        window["start"] = time.perf_counter()
+        call()
+        window["end"] = time.perf_counter()
+
+    thread = threading.Thread(target=worker)
+    ticks = []
+    thread.start()
+    while thread.is_alive():
+        ticks.append(time.perf_counter())
+    thread.join()
+    start, end = window["start"], window["end"]
+    middle = [t for t in ticks if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
+    assert end - start > 0.01
+    assert len(middle) > 100

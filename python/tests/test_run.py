@@ -3,15 +3,13 @@ series, listing, failures, and threads."""
 
 import json
 import subprocess
-import threading
-import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 
 import paraload
-from conftest import SAMPLE_DECK, SAMPLE_MANUAL, SAMPLE_TOML
+from conftest import SAMPLE_DECK, SAMPLE_MANUAL, SAMPLE_TOML, assert_runs_without_the_gil
 
 
 def without_wall_time(run):
@@ -158,23 +156,7 @@ def test_a_run_releases_the_gil():
     # Python: with the GIL held it could not until the run returned.
     case = paraload.load(SAMPLE_DECK)
     case["run.end_time"] = case["run.end_time"] * 8
-    window = {}
-
-    def worker():
-        window["start"] = time.perf_counter()
-        paraload.run(case, integrator="rk4", record="every_step")
-        window["end"] = time.perf_counter()
-
-    thread = threading.Thread(target=worker)
-    ticks = []
-    thread.start()
-    while thread.is_alive():
-        ticks.append(time.perf_counter())
-    thread.join()
-    start, end = window["start"], window["end"]
-    middle = [t for t in ticks if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
-    assert end - start > 0.01
-    assert len(middle) > 100
+    assert_runs_without_the_gil(lambda: paraload.run(case, integrator="rk4", record="every_step"))
 
 
 def test_plot_draws_the_series():

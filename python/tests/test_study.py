@@ -6,14 +6,12 @@ import json
 import sqlite3
 import struct
 import subprocess
-import threading
-import time
 
 import numpy as np
 import pytest
 
 import paraload
-from conftest import SOURCE
+from conftest import SOURCE, assert_runs_without_the_gil
 
 EXAMPLE = str(SOURCE / "examples" / "sample_dispersion.toml")
 
@@ -76,23 +74,7 @@ def test_seed_sampling_and_text_as_the_commands_options(command, tmp_path):
 def test_a_study_releases_the_gil(tmp_path):
     # While another thread runs a study, this thread keeps running Python:
     # with the GIL held it could not until the study returned.
-    window = {}
-
-    def worker():
-        window["start"] = time.perf_counter()
-        paraload.disperse(EXAMPLE, 30, db=tmp_path / "s.db")
-        window["end"] = time.perf_counter()
-
-    thread = threading.Thread(target=worker)
-    ticks = []
-    thread.start()
-    while thread.is_alive():
-        ticks.append(time.perf_counter())
-    thread.join()
-    start, end = window["start"], window["end"]
-    middle = [t for t in ticks if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
-    assert end - start > 0.01
-    assert len(middle) > 100
+    assert_runs_without_the_gil(lambda: paraload.disperse(EXAMPLE, 30, db=tmp_path / "s.db"))
 
 
 def test_cases_array_and_pandas_hold_the_database(tmp_path):

@@ -70,12 +70,7 @@ study::StudyProgress run_study_as_writer(const MpiSession& session, study::Study
                                          const study::CaseRunner& runner,
                                          const study::StudyRunOptions& options) {
     const study::StudyInfo& info = store.info();
-    const std::uint64_t end = options.end ? options.end : info.case_count;
-    if (options.begin > end || end > info.case_count)
-        throw std::invalid_argument("a case range outside the study");
-    if (info.inputs.size() != sampler.dispersions().inputs.size())
-        throw std::invalid_argument("the sampler's inputs are not the store's");
-    const std::vector<std::uint64_t> todo = store.missing(options.begin, end);
+    const std::vector<std::uint64_t> todo = study::cases_to_run(store, sampler, options);
     const auto ranks = static_cast<std::size_t>(session.size());
 
     study::StudyProgress progress;

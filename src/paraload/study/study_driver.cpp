@@ -48,15 +48,21 @@ CaseRow run_case(std::uint64_t case_index, const DispersionSampler& sampler,
     return row;
 }
 
-StudyProgress run_study(StudyStore& store, const DispersionSampler& sampler,
-                        const CaseRunner& runner, const StudyRunOptions& options) {
+std::vector<std::uint64_t> cases_to_run(const StudyStore& store, const DispersionSampler& sampler,
+                                        const StudyRunOptions& options) {
     const StudyInfo& info = store.info();
     const std::uint64_t end = options.end ? options.end : info.case_count;
     if (options.begin > end || end > info.case_count)
         throw std::invalid_argument("a case range outside the study");
     if (info.inputs.size() != sampler.dispersions().inputs.size())
         throw std::invalid_argument("the sampler's inputs are not the store's");
-    const std::vector<std::uint64_t> todo = store.missing(options.begin, end);
+    return store.missing(options.begin, end);
+}
+
+StudyProgress run_study(StudyStore& store, const DispersionSampler& sampler,
+                        const CaseRunner& runner, const StudyRunOptions& options) {
+    const StudyInfo& info = store.info();
+    const std::vector<std::uint64_t> todo = cases_to_run(store, sampler, options);
 
     StudyProgress progress;
     progress.total = todo.size();

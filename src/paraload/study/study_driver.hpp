@@ -49,6 +49,13 @@ std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t k, std::uint64
 CaseRow run_case(std::uint64_t case_index, const DispersionSampler& sampler,
                  const CaseRunner& runner, std::size_t output_count);
 
+// The cases of `options`' range [begin, end) that `store` has no row for,
+// in index order: what a run of the study must still do, on threads or on
+// MPI ranks. Throws std::invalid_argument for a range outside the study or
+// a sampler of other inputs than the store's.
+std::vector<std::uint64_t> cases_to_run(const StudyStore& store, const DispersionSampler& sampler,
+                                        const StudyRunOptions& options);
+
 // Runs every case of [begin, end) that `store` has no row for; returns the
 // progress at the end. Rows are committed before it returns.
 StudyProgress run_study(StudyStore& store, const DispersionSampler& sampler,
