@@ -51,3 +51,14 @@ add_executable(summary_only_bench summary_only_bench.cpp)
 target_link_libraries(summary_only_bench PRIVATE paraload_core benchmark::benchmark)
 target_compile_definitions(summary_only_bench PRIVATE
   PARALOAD_SAMPLE_DECK="${CMAKE_SOURCE_DIR}/examples/sample.deck")
+
+# The dispersion study's speed and size targets (docs/dispersion.md, "Speed
+# and size"): a plain program, its figures printed.
+if(TARGET paraload_study)
+  add_executable(study_bench study_bench.cpp)
+  target_link_libraries(study_bench PRIVATE paraload_study paraload_io)
+  target_compile_definitions(study_bench PRIVATE
+    PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>"
+    PARALOAD_DISPERSION_EXAMPLE="${CMAKE_SOURCE_DIR}/examples/sample_dispersion.toml")
+  add_dependencies(study_bench paraload)
+endif()
