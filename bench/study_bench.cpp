@@ -21,6 +21,7 @@
 //               [--rss-small N1] [--rss-large N2] [--rss-run K] [--dir DIR]
 //               [--repeat R]      (each study R times, the best wall time kept)
 //               [--case FILE]     (a case file with [dispersions]; default the example)
+//               [--integrator M] [--rtol X] [--atol X]   (the study's, over the case file's)
 //
 // The memory section runs first, while this process is small: a child's
 // peak RSS cannot be below what it inherits at fork.
@@ -60,7 +61,17 @@ struct Options {
     std::uint64_t repeat = 1;  // the studies at 1 and 2 threads: the best wall of each
     std::string dir;
     std::string case_file = PARALOAD_DISPERSION_EXAMPLE;
+    RunOverrides integrator;  // the study's integrator, over the case file's
 };
+
+double tolerance_value(const char* flag, const char* text) {
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !(v > 0) || !std::isfinite(v))
+        throw std::invalid_argument(std::string(flag) +
+                                    ": expected a positive finite number, found '" + text + "'");
+    return v;
+}
 
 std::uint64_t number(const char* flag, const char* text) {
     char* end = nullptr;
@@ -69,6 +80,14 @@ std::uint64_t number(const char* flag, const char* text) {
         throw std::invalid_argument(std::string(flag) + ": expected a positive integer, found '" +
                                     text + "'");
     return v;
+}
+
+IntegrationMethod method(const std::string& name) {
+    if (name == "rk4") return IntegrationMethod::rk4;
+    if (name == "dopri5") return IntegrationMethod::dopri5;
+    if (name == "ros34pw2") return IntegrationMethod::ros34pw2;
+    throw std::invalid_argument("--integrator: expected rk4, dopri5 or ros34pw2, found '" + name +
+                                "'");
 }
 
 Options parse(int argc, char** argv) {
@@ -95,6 +114,12 @@ Options parse(int argc, char** argv) {
             o.dir = v;
         else if (a == "--case")
             o.case_file = v;
+        else if (a == "--rtol")
+            o.integrator.rtol = tolerance_value("--rtol", v);
+        else if (a == "--atol")
+            o.integrator.atol = tolerance_value("--atol", v);
+        else if (a == "--integrator")
+            o.integrator.method = method(v);
         else
             throw std::invalid_argument("unknown option " + a);
     }
@@ -194,7 +219,8 @@ void remove_database(const std::string& path) {
 }
 
 // The whole study, as `paraload disperse` runs it: read, sample, run, store.
-Timing whole_study(const std::string& db, std::uint64_t n, unsigned threads) {
+Timing whole_study(const std::string& db, std::uint64_t n, unsigned threads,
+                   const RunOverrides& integrator) {
     remove_database(db);
     const double w0 = wall_now(), c0 = cpu_now();
     {  // closing the database (its last commit, the WAL's checkpoint) included
@@ -203,7 +229,7 @@ Timing whole_study(const std::string& db, std::uint64_t n, unsigned threads) {
         study::StudyStore store(db, study_info(s, n));
         const study::DispersionSampler sampler(d, d.seed.value_or(1), n,
                                                d.sampling.value_or(study::Sampling::monte_carlo));
-        const study::StudyCaseRunner runner(s.study_case.nominal, d);
+        const study::StudyCaseRunner runner(s.study_case.nominal, d, integrator);
         study::StudyRunOptions options;
         options.threads = threads;
         const auto p = study::run_study(
@@ -280,6 +306,10 @@ void run(const Options& o) {
     fs::create_directories(dir);
     case_file = o.case_file;
     std::printf("case file: %s\n", case_file.c_str());
+    std::printf("the study's integrator: the case file's%s%s%s\n",
+                o.integrator.method ? ", method overridden" : "",
+                o.integrator.rtol ? (", rtol " + std::to_string(*o.integrator.rtol)).c_str() : "",
+                o.integrator.atol ? (", atol " + std::to_string(*o.integrator.atol)).c_str() : "");
     std::printf("machine: %u hardware threads, load average %s (1, 5, 15 min)\n",
                 std::max(1u, std::thread::hardware_concurrency()), load_average().c_str());
 
@@ -306,7 +336,7 @@ void run(const Options& o) {
     const auto best = [&](const std::string& db, unsigned threads) {
         Timing b{INFINITY, INFINITY};
         for (std::uint64_t r = 0; r < o.repeat; ++r) {
-            const Timing t = whole_study(db, o.cases, threads);
+            const Timing t = whole_study(db, o.cases, threads, o.integrator);
             if (t.wall < b.wall) b = t;
         }
         return b;
@@ -365,9 +395,11 @@ void run(const Options& o) {
                 static_cast<unsigned long long>(o.cases), study_bytes, study_bytes / n);
 
     // Accuracy.
-    const Accuracy a = compare_peak_tension(s, o.accuracy_cases, {}, tolerance(1e-9));
-    std::printf("\naccuracy, %llu cases, the case file's integrator against rtol = atol = 1e-9:\n",
-                static_cast<unsigned long long>(o.accuracy_cases));
+    const Accuracy a = compare_peak_tension(s, o.accuracy_cases, o.integrator, tolerance(1e-9));
+    std::printf(
+        "\naccuracy, %llu cases, the study's integrator against the case file's method at "
+        "rtol = atol = 1e-9:\n",
+        static_cast<unsigned long long>(o.accuracy_cases));
     std::printf(
         "  peak tension: max relative difference %.3g (case %llu), %llu cases compared, "
         "%llu with a different status\n",
