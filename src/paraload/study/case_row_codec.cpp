@@ -55,7 +55,9 @@ std::vector<double> get_doubles(Reader& in) {
     if (n > in.left() / sizeof(double)) in.truncated();
     const std::byte* p = in.take(n * sizeof(double));
     std::vector<double> v(n);
-    std::memcpy(v.data(), p, n * sizeof(double));
+    // An empty vector's data() may be null, which memcpy may not be given
+    // even for no bytes (UBSan's nonnull-attribute).
+    if (n > 0) std::memcpy(v.data(), p, n * sizeof(double));
     return v;
 }
 
