@@ -19,9 +19,9 @@ set(PARALOAD_FUZZ_FLAGS -fsanitize=${PARALOAD_FUZZ_SANITIZERS} -fno-sanitize-rec
                         -fno-omit-frame-pointer -g -UNDEBUG -D_GLIBCXX_ASSERTIONS)
 
 file(GLOB_RECURSE PARALOAD_FUZZ_SOURCES CONFIGURE_DEPENDS ${PARALOAD_FUZZ_ROOT}/src/paraload/*.cpp)
-# Every layer but the dispersion studies (no fuzz target reaches them, and
-# they would need SQLite).
-list(FILTER PARALOAD_FUZZ_SOURCES EXCLUDE REGEX "/src/paraload/study/")
+# Every layer but the dispersion studies and their MPI driver (no fuzz
+# target reaches them, and they would need SQLite and MPI).
+list(FILTER PARALOAD_FUZZ_SOURCES EXCLUDE REGEX "/src/paraload/(study|mpi)/")
 add_library(paraload_fuzz_core STATIC ${PARALOAD_FUZZ_SOURCES})
 target_include_directories(paraload_fuzz_core PUBLIC ${PARALOAD_FUZZ_ROOT}/src)
 # toml++ header-only, as in the main build, so that its parser is
