@@ -16,6 +16,7 @@ namespace paraload::app {
 namespace {
 
 std::string deck_text(const InputRow& r) {
+    if (r.table != nullptr) return "not in a deck";
     if (r.deck.run_card > 0) {
         if (r.kind == InputKind::text) return "run card " + std::to_string(r.deck.run_card);
         return "run card " + std::to_string(r.deck.run_card) + ", field " +

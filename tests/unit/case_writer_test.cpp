@@ -22,9 +22,15 @@ CaseRun read_back(const CaseRun& run) {
     return f.runs.at(0);
 }
 
+// Every input, every entry of the opening's tables the cases have.
 void expect_same_inputs(const Case& a, const Case& b) {
-    for (const InputRow& row : input_schema())
-        EXPECT_EQ(get_input(a, row.path), get_input(b, row.path)) << row.path;
+    for (const InputRow& row : input_schema()) {
+        const std::size_t n = row.table ? row.table->count(a) : 1;
+        EXPECT_EQ(row.table ? row.table->count(b) : 1, n) << row.path;
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_EQ(get_input(a, entry_path(row, i)), get_input(b, entry_path(row, i)))
+                << entry_path(row, i);
+    }
 }
 
 TEST(WriteCaseToml, ManualRunWithSwitchesAndIntegrationReadsBack) {

@@ -58,19 +58,37 @@ std::string first_line(const std::string& s) {
 
 TEST(InputSchema, EveryRowIsWholeAndUnique) {
     std::set<std::string_view> paths, names;
+    std::size_t table_rows = 0;
     for (const InputRow& r : input_schema()) {
         SCOPED_TRACE(std::string(r.path));
         EXPECT_TRUE(paths.insert(r.path).second);
-        EXPECT_TRUE(names.insert(r.fortran).second);
         EXPECT_EQ(find_input(r.path), &r);
-        EXPECT_EQ(find_input_by_fortran(r.fortran), &r);
         EXPECT_FALSE(section_of(r).empty());
         EXPECT_FALSE(r.doc.empty());
         EXPECT_FALSE(r.comment.empty());
         const InputAccess& a = r.access;
         const int set = (a.real != nullptr) + (a.integer != nullptr) + (a.text != nullptr) +
-                        (a.column != nullptr) + (a.grid != nullptr);
+                        (a.column != nullptr) + (a.grid != nullptr) + (a.real_in != nullptr) +
+                        (a.flag_in != nullptr) + (a.triggers_in != nullptr);
         EXPECT_EQ(set, 1);
+        if (r.table != nullptr) {
+            // A row of the opening's tables: not in a deck, reached by entry.
+            ++table_rows;
+            EXPECT_TRUE(r.fortran.empty());
+            EXPECT_EQ(find_input_by_fortran(r.fortran), nullptr);
+            EXPECT_TRUE(r.path.starts_with(std::string(r.table->path) +
+                                           (r.table->repeated ? "[k]." : ".")));
+            EXPECT_EQ(r.kind == InputKind::real, a.real_in != nullptr);
+            EXPECT_EQ(r.kind == InputKind::flag, a.flag_in != nullptr);
+            EXPECT_EQ(r.kind == InputKind::triggers, a.triggers_in != nullptr);
+            if (r.kind == InputKind::real) {
+                EXPECT_LT(r.low, r.high);
+                EXPECT_FALSE(r.range_reason.empty());
+            }
+            continue;
+        }
+        EXPECT_TRUE(names.insert(r.fortran).second);
+        EXPECT_EQ(find_input_by_fortran(r.fortran), &r);
         switch (r.kind) {
             case InputKind::text:
                 EXPECT_NE(a.text, nullptr);
@@ -87,6 +105,10 @@ TEST(InputSchema, EveryRowIsWholeAndUnique) {
             case InputKind::grid:
                 EXPECT_NE(a.grid, nullptr);
                 break;
+            case InputKind::flag:
+            case InputKind::triggers:
+                ADD_FAILURE() << "a flag or triggers row outside the opening's tables";
+                break;
         }
         if (r.kind != InputKind::text) {
             EXPECT_LT(r.low, r.high);
@@ -100,16 +122,17 @@ TEST(InputSchema, EveryRowIsWholeAndUnique) {
         else
             EXPECT_GT(r.deck.field, 0);
     }
-    EXPECT_EQ(deck_order().size(), input_schema().size());
+    EXPECT_EQ(deck_order().size() + table_rows, input_schema().size());
+    EXPECT_GT(table_rows, 10u);
     // Every Case member is reached by exactly one row: set each row on a
     // copy and check no other row's value moved.
     const Case base = sample();
     for (const InputRow& r : input_schema()) {
-        if (r.kind != InputKind::real) continue;
+        if (r.kind != InputKind::real || r.table != nullptr) continue;
         Case c = base;
         r.access.real(c) += 1;
         for (const InputRow& o : input_schema())
-            if (&o != &r && o.kind == InputKind::real) {
+            if (&o != &r && o.kind == InputKind::real && o.table == nullptr) {
                 EXPECT_EQ(o.access.real(c), o.access.real(const_cast<Case&>(base)))
                     << r.path << " moved " << o.path;
             }
@@ -306,6 +329,7 @@ TEST(InputRanges, EveryRowsLimitsAreChecked) {
     for (const InputRow& r : input_schema()) {
         if (r.kind == InputKind::text || r.kind == InputKind::integer) continue;
         if (r.path.ends_with(".aero.alpha")) continue;  // its own message, tested elsewhere
+        if (r.table != nullptr) continue;               // the opening's: opening_schema_test.cpp
         const double max = std::numeric_limits<double>::max();
         for (const double bad : {r.high == max ? 0.0 : r.high * 2 + 1,
                                  r.low == -max || r.low <= 0 ? 0.0 : r.low / 2}) {

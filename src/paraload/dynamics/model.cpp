@@ -36,12 +36,8 @@ Model build_model(const Case& c, const ModelOptions& options) {
     }
     if (c.decelerator.opening) {
         std::vector<InputProblem> problems;
-        for (const std::string& message : check_opening_input(*c.decelerator.opening)) {
-            const auto colon = message.find(':');
-            problems.push_back({c.origin.file, "",
-                                "decelerator.opening." + message.substr(0, colon),
-                                message.substr(colon + 2)});
-        }
+        for (const OpeningProblem& p : check_opening_input(*c.decelerator.opening))
+            problems.push_back({c.origin.file, "", "decelerator.opening." + p.field, p.message});
         // S / C_A0 is the model's reference area: C_A0 > 0 at every Mach number.
         const AeroTables& aero = c.decelerator.aero;
         for (const double mach : aero.axial.mach)

@@ -77,11 +77,20 @@ CanopyShape opening_canopy_shape(const OpeningModel& in) {
     return shape;
 }
 
-std::vector<std::string> check_opening_input(const OpeningModel& in) {
-    std::vector<std::string> out;
+std::vector<OpeningProblem> check_opening_input(const OpeningModel& in) {
+    std::vector<OpeningProblem> out;
+    // The component's messages are "field: what is expected".
+    const auto split = [&](const std::string& m) {
+        const auto colon = m.find(": ");
+        if (colon == std::string::npos) {
+            out.push_back({{}, m});
+        } else {
+            out.push_back({m.substr(0, colon), m.substr(colon + 2)});
+        }
+    };
     for (const std::string& m : check_canopy_inflation(opening_sequence(in).canopy))
-        out.push_back(from_one(m));
-    for (const std::string& m : check_canopy_shape(opening_canopy_shape(in))) out.push_back(m);
+        split(from_one(m));
+    for (const std::string& m : check_canopy_shape(opening_canopy_shape(in))) split(m);
     return out;
 }
 

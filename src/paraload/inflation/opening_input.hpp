@@ -19,8 +19,14 @@ OpeningSequence opening_sequence(const OpeningModel& input);
 // The momentum force is not wired into the model yet: always off.
 CanopyShape opening_canopy_shape(const OpeningModel& input);
 
-// Problems with the inputs, each naming its field relative to
-// `decelerator.opening` ("stages[2].overinflation: ..."; stages from 1).
-std::vector<std::string> check_opening_input(const OpeningModel& input);
+// A problem with the inputs: the field relative to `decelerator.opening`
+// ("stages[2].overinflation"; stages from 1) and what is expected ("a
+// factor >= 1 is expected (1: no overshoot)").
+struct OpeningProblem {
+    std::string field;
+    std::string message;
+};
+
+std::vector<OpeningProblem> check_opening_input(const OpeningModel& input);
 
 }  // namespace paraload

@@ -15,10 +15,30 @@ namespace {
     throw InputError({InputProblem{{}, {}, std::move(field), std::move(message)}});
 }
 
+// The row at `path` and its entry; the case must have that entry.
+ResolvedInput resolved(const Case& c, std::string_view path) {
+    ResolvedInput r = resolve_input(path);
+    if (r.row == nullptr)
+        refuse(clip(path),
+               "expected the path of an input (`paraload schema` lists them), found \"" +
+                   clip(path) + "\"");
+    if (!r.error.empty()) refuse(clip(path), r.error);
+    if (const std::string absent = input_absent(c, *r.row, r.index); !absent.empty())
+        refuse(clip(path), absent);
+    return r;
+}
+
 const InputRow& row_at(std::string_view path) {
     if (const InputRow* r = find_input(path)) return *r;
     refuse(clip(path), "expected the path of an input (`paraload schema` lists them), found \"" +
                            clip(path) + "\"");
+}
+
+// A flag's two spellings: false, true.
+std::pair<std::string, std::string> flag_words(const InputRow& row) {
+    if (row.words.empty()) return {"false", "true"};
+    const auto bar = row.words.find('|');
+    return {std::string(row.words.substr(0, bar)), std::string(row.words.substr(bar + 1))};
 }
 
 std::string_view expected_value(const InputRow& row) {
@@ -33,6 +53,10 @@ std::string_view expected_value(const InputRow& row) {
             return "a column of numbers";
         case InputKind::grid:
             return "a table of rows of numbers";
+        case InputKind::flag:
+            return "a flag";
+        case InputKind::triggers:
+            return "a list of disreef triggers";
     }
     return {};
 }
@@ -45,11 +69,11 @@ std::string_view expected_value(const InputRow& row) {
 
 // Applies `change` to a copy of the case, checks the row, and keeps the copy.
 template <typename Change>
-void change_checked(Case& c, const InputRow& row, Change change) {
+void change_checked(Case& c, const InputRow& row, Change change, std::size_t index = 0) {
     Case next = c;
     change(next);
     if (row.access.after_set) row.access.after_set(next);
-    auto problems = check_input(next, row);
+    auto problems = check_input(next, row, index);
     if (!problems.empty()) throw InputError(std::move(problems));
     c = std::move(next);
 }
@@ -57,9 +81,28 @@ void change_checked(Case& c, const InputRow& row, Change change) {
 }  // namespace
 
 InputValue get_input(const Case& c, std::string_view path) {
-    const InputRow& row = row_at(path);
+    const auto [r, index, error] = resolved(c, path);
+    const InputRow& row = *r;
     Case& m = const_cast<Case&>(c);  // read only: the access is by reference
+    if (row.table != nullptr) {
+        switch (row.kind) {
+            case InputKind::real:
+                return row.access.real_in(m, index);
+            case InputKind::flag: {
+                const auto [no, yes] = flag_words(row);
+                return row.access.flag_in(m, index) ? yes : no;
+            }
+            case InputKind::triggers:
+                return disreef_text(row.access.triggers_in(m, index));
+            default:
+                break;
+        }
+        wrong_kind(row, "a row of a table without access");
+    }
     switch (row.kind) {
+        case InputKind::flag:
+        case InputKind::triggers:
+            wrong_kind(row, "a row outside a table");
         case InputKind::text:
             return row.access.text(m);
         case InputKind::real:
@@ -83,8 +126,14 @@ InputValue get_input(const Case& c, std::string_view path) {
 }
 
 void set_input(Case& c, std::string_view path, double si) {
-    const InputRow& row = row_at(path);
-    if (row.kind == InputKind::real) {
+    const auto [r, index, error] = resolved(c, path);
+    const InputRow& row = *r;
+    if (row.table != nullptr && row.kind == InputKind::real) {
+        change_checked(
+            c, row, [&, i = index](Case& n) { row.access.real_in(n, i) = si; }, index);
+    } else if (row.table != nullptr) {
+        wrong_kind(row, "a number");
+    } else if (row.kind == InputKind::real) {
         change_checked(c, row, [&](Case& n) { row.access.real(n) = si; });
     } else if (row.kind == InputKind::integer) {
         if (!(si == std::floor(si) && std::fabs(si) <= std::numeric_limits<int>::max()))
@@ -125,7 +174,21 @@ void set_input(Case& c, std::string_view path, const InputGrid& rows) {
 }
 
 void set_input(Case& c, std::string_view path, std::string_view text) {
-    const InputRow& row = row_at(path);
+    const auto [r, index, error] = resolved(c, path);
+    const InputRow& row = *r;
+    if (row.kind == InputKind::flag) {
+        const auto [no, yes] = flag_words(row);
+        if (text != no && text != yes)
+            refuse(entry_path(row, index),
+                   "expected " + range_text(row) + ", found \"" + clip(text) + "\"");
+        change_checked(
+            c, row, [&, i = index](Case& n) { row.access.flag_in(n, i) = text == yes; }, index);
+        return;
+    }
+    if (row.kind == InputKind::triggers)
+        refuse(entry_path(row, index),
+               "expected an input of one value (a stage's triggers are set in the case file), "
+               "found a list of disreef triggers");
     if (row.kind == InputKind::text) {
         change_checked(c, row, [&](Case& n) { row.access.text(n) = std::string(text); });
         return;
@@ -154,10 +217,16 @@ void set_input(Case& c, std::string_view path, std::string_view text) {
 }
 
 void scale_input(Case& c, std::string_view path, double factor) {
-    const InputRow& row = row_at(path);
+    const auto [r, index, error] = resolved(c, path);
+    const InputRow& row = *r;
     if (!std::isfinite(factor))
-        refuse(std::string(row.path),
+        refuse(entry_path(row, index),
                "expected a finite scale factor, found " + std::to_string(factor));
+    if (row.table != nullptr && row.kind == InputKind::real) {
+        change_checked(
+            c, row, [&, i = index](Case& n) { row.access.real_in(n, i) *= factor; }, index);
+        return;
+    }
     switch (row.kind) {
         case InputKind::real:
             change_checked(c, row, [&](Case& n) { row.access.real(n) *= factor; });
@@ -174,9 +243,11 @@ void scale_input(Case& c, std::string_view path, double factor) {
             return;
         case InputKind::text:
         case InputKind::integer:
+        case InputKind::flag:
+        case InputKind::triggers:
             break;
     }
-    refuse(std::string(row.path),
+    refuse(entry_path(row, index),
            "expected an input of numbers to scale (a real, a column or a "
            "table), found a " +
                std::string(kind_name(row.kind)) + " input");

@@ -1,6 +1,9 @@
 #include "paraload/input/schema.hpp"
 
+#include "paraload/input/input_error.hpp"
+
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -56,6 +59,57 @@ InputAccess grid_at() {
     InputAccess a;
     a.grid = [](Case& c) -> Table2D& { return member<M...>(c); };
     return a;
+}
+
+// The opening's inputs: in [decelerator.opening] (no index) and in its
+// stages (entry `i`).
+OpeningModel& opening_of(Case& c) {
+    return *c.decelerator.opening;
+}
+template <auto M>
+InputAccess opening_real() {
+    InputAccess a;
+    a.real_in = [](Case& c, std::size_t) -> double& { return opening_of(c).*M; };
+    return a;
+}
+template <auto M>
+InputAccess opening_flag() {
+    InputAccess a;
+    a.flag_in = [](Case& c, std::size_t) -> bool& { return opening_of(c).*M; };
+    return a;
+}
+template <auto M>
+InputAccess stage_real() {
+    InputAccess a;
+    a.real_in = [](Case& c, std::size_t i) -> double& { return opening_of(c).stages[i].*M; };
+    return a;
+}
+template <auto M>
+InputAccess stage_flag() {
+    InputAccess a;
+    a.flag_in = [](Case& c, std::size_t i) -> bool& { return opening_of(c).stages[i].*M; };
+    return a;
+}
+InputAccess stage_triggers() {
+    InputAccess a;
+    a.triggers_in = [](Case& c, std::size_t i) -> std::vector<DisreefTrigger>& {
+        return opening_of(c).stages[i].disreef;
+    };
+    return a;
+}
+
+const InputTable kOpening{"decelerator.opening", false, [](const Case& c) -> std::size_t {
+                              return c.decelerator.opening ? 1 : 0;
+                          }};
+const InputTable kOpeningStages{
+    "decelerator.opening.stages", true, [](const Case& c) -> std::size_t {
+        return c.decelerator.opening ? c.decelerator.opening->stages.size() : 0;
+    }};
+
+InputRow in_table(InputRow r, const InputTable& t, std::string_view words = {}) {
+    r.table = &t;
+    r.words = words;
+    return r;
 }
 
 InputAccess with_after(InputAccess a, void (*after)(Case&)) {
@@ -233,6 +287,86 @@ const std::vector<InputRow>& input_schema() {
          "pitch inertia of the decelerator at each time",
          "pitch inertia at each time",
          "decelerator.inflation.time", column_at<&Case::decelerator, &Decelerator::inflation, &InflationSchedule::pitch_inertia>()},
+        in_table({"decelerator.opening.nominal_diameter", K::real, D::length, "", {}, "required", S::positive, 0, 1000,
+         "a canopy at most a kilometre across",
+         "nominal diameter D0 (the fill time's length)",
+         "nominal diameter D₀ of the canopy: the length of the fill time n·D₀·√Δλ/Vᵉ",
+         "", opening_real<&OpeningModel::nominal_diameter>()}, kOpening),
+        in_table({"decelerator.opening.initial_drag_area", K::real, D::area, "", {}, "0", S::non_negative, 0, 100000,
+         "at most 1e5 m² (a canopy 350 m across)",
+         "drag area out of the bag, at line stretch",
+         "drag area C_D S when the first stage starts (out of the bag, at line stretch)",
+         "", opening_real<&OpeningModel::initial_drag_area>()}, kOpening),
+        in_table({"decelerator.opening.pitch_inertia", K::real, D::inertia, "", {}, "required", S::positive, 0, 1e+12,
+         "beyond a launch vehicle (1e12 kg·m²)",
+         "the canopy's own pitch inertia, without air",
+         "the decelerator's own pitch inertia, without the air (the air's is added)",
+         "", opening_real<&OpeningModel::pitch_inertia>()}, kOpening),
+        in_table({"decelerator.opening.projected_diameter_ratio", K::real, D::dimensionless, "", {}, "0.67", S::positive, 0, 2,
+         "at most twice D0",
+         "inflated projected diameter / D0",
+         "the inflated canopy's projected diameter over D₀ (0.6–0.7 typical)",
+         "", opening_real<&OpeningModel::projected_diameter_ratio>()}, kOpening),
+        in_table({"decelerator.opening.depth_ratio", K::real, D::dimensionless, "", {}, "1", S::positive, 0, 10,
+         "at most ten times the projected radius",
+         "canopy depth / projected radius",
+         "the canopy's depth over its projected radius (1: a hemisphere)",
+         "", opening_real<&OpeningModel::depth_ratio>()}, kOpening),
+        in_table({"decelerator.opening.apparent_mass_coefficient", K::real, D::dimensionless, "", {}, "1", S::non_negative, 0, 10,
+         "at most ten times the enclosed air",
+         "apparent mass / enclosed air's mass",
+         "the apparent (added) air mass over the mass of the enclosed air",
+         "", opening_real<&OpeningModel::apparent_mass_coefficient>()}, kOpening),
+        in_table({"decelerator.opening.include_enclosed_air", K::flag, D::dimensionless, "", {}, "true", S::any, 0, 0,
+         "true or false",
+         "the enclosed air in the added mass",
+         "whether the enclosed air counts in the added mass (and its inertia)",
+         "", opening_flag<&OpeningModel::include_enclosed_air>()}, kOpening),
+        in_table({"decelerator.opening.stages[k].drag_area", K::real, D::area, "", {}, "required", S::positive, 0, 100000,
+         "at most 1e5 m² (a canopy 350 m across)",
+         "steady drag area of the stage",
+         "steady drag area Sₖ of stage k (not below the stage before; the last is full open)",
+         "", stage_real<&OpeningStage::drag_area>()}, kOpeningStages),
+        in_table({"decelerator.opening.stages[k].fill_constant", K::real, D::dimensionless, "", {}, "required", S::positive, 0, 1000,
+         "at most 1000",
+         "fill constant n: t_f = n D0 sqrt(dlambda)/V^e",
+         "fill constant nₖ: the fill time is nₖ·D₀·√(λₖ − λₖ₋₁)/Vᵉ, λ = S/S_full",
+         "", stage_real<&OpeningStage::fill_constant>()}, kOpeningStages),
+        in_table({"decelerator.opening.stages[k].fill_constant_to", K::flag, D::dimensionless, "", {}, "\"steady\"", S::any, 0, 0,
+         "\"steady\" (n measured to the stage's steady drag area) or \"peak\" (to its overinflation peak)",
+         "n measured to the steady or the peak area",
+         "`\"steady\"`: n is measured to the stage's steady drag area; `\"peak\"`: to its overinflation peak (converted)",
+         "", stage_flag<&OpeningStage::fill_to_peak>()}, kOpeningStages, "steady|peak"),
+        in_table({"decelerator.opening.stages[k].velocity_exponent", K::real, D::dimensionless, "", {}, "1", S::non_negative, 0, 3,
+         "at most 3",
+         "velocity exponent e of the fill time",
+         "velocity exponent eₖ of the fill time (V in m/s)",
+         "", stage_real<&OpeningStage::velocity_exponent>()}, kOpeningStages),
+        in_table({"decelerator.opening.stages[k].growth_exponent", K::real, D::dimensionless, "", {}, "2", S::positive, 0, 20,
+         "at most 20",
+         "the drag area grows as (t/t_f)^j",
+         "growth exponent jₖ: the drag area grows as (t/t_f)ʲ",
+         "", stage_real<&OpeningStage::growth_exponent>()}, kOpeningStages),
+        in_table({"decelerator.opening.stages[k].overinflation", K::real, D::dimensionless, "", {}, "1", S::any, 1, 5,
+         "from 1 (no overshoot) to 5",
+         "overinflation factor C_o",
+         "overinflation factor C_o: the drag area peaks at C_o·Sₖ (1: no overshoot)",
+         "", stage_real<&OpeningStage::overinflation>()}, kOpeningStages),
+        in_table({"decelerator.opening.stages[k].deflation_time", K::real, D::time, "", {}, "0", S::non_negative, 0, 100000,
+         "a day and more (1e5 s): no descent lasts longer",
+         "time from the peak back to the steady area",
+         "time to relax from the peak C_o·Sₖ back to Sₖ",
+         "", stage_real<&OpeningStage::deflation_time>()}, kOpeningStages),
+        in_table({"decelerator.opening.stages[k].skipped", K::flag, D::dimensionless, "", {}, "false", S::any, 0, 0,
+         "true or false",
+         "the stage is skipped",
+         "the stage is skipped (not the last)",
+         "", stage_flag<&OpeningStage::skipped>()}, kOpeningStages),
+        in_table({"decelerator.opening.stages[k].disreef", K::triggers, D::dimensionless, "", {}, "none", S::any, 0, 0,
+         "",
+         "the stage ends at the first trigger",
+         "the triggers that end stage k, the first to act (required for every stage but the last): a table or an array of tables of one key each, `time_from_line_stretch`, `time` [s], `altitude_below`, `altitude_above` [m], `dynamic_pressure_below`, `dynamic_pressure_above` [Pa], `load_below`, `load_above` [N]",
+         "", stage_triggers()}, kOpeningStages),
         {"decelerator.aero.mach", K::column, D::dimensionless, "AAMP", {0, 0, 8, 11}, "required", S::non_negative, 0, 50.0,
          "Mach 0 to 50, beyond any re-entry",
          "Mach numbers of the decelerator's tables",
@@ -466,7 +600,8 @@ const std::vector<InputRow>& input_schema() {
 const std::vector<const InputRow*>& deck_order() {
     static const std::vector<const InputRow*> order = [] {
         std::vector<const InputRow*> v;
-        for (const auto& r : input_schema()) v.push_back(&r);
+        for (const auto& r : input_schema())
+            if (r.table == nullptr) v.push_back(&r);
         const auto key = [](const InputRow* r) {
             return r->deck.run_card == 0 ? std::pair{0, r->deck.order}
                                          : std::pair{r->deck.run_card, r->deck.field};
@@ -478,16 +613,87 @@ const std::vector<const InputRow*>& deck_order() {
     return order;
 }
 
-const InputRow* find_input(std::string_view path) {
+namespace {
+
+const InputRow* exact_row(std::string_view path) {
     for (const auto& r : input_schema())
         if (r.path == path) return &r;
     return nullptr;
 }
 
+}  // namespace
+
+ResolvedInput resolve_input(std::string_view path) {
+    if (const InputRow* r = exact_row(path)) {
+        if (r->table == nullptr || !r->table->repeated) return {r, 0, {}};
+        return {r, 0,
+                "expected the number of an entry of " + std::string(r->table->path) +
+                    " (from 1) in place of k, found \"" + clip(path) + "\""};
+    }
+    // TABLE[N].KEY: the row TABLE[k].KEY, entry N - 1.
+    const auto open = path.find('[');
+    const auto close = path.find(']', open);
+    if (open == std::string_view::npos || close == std::string_view::npos) return {};
+    const std::string pattern =
+        std::string(path.substr(0, open)) + "[k]" + std::string(path.substr(close + 1));
+    const InputRow* r = exact_row(pattern);
+    if (r == nullptr || r->table == nullptr || !r->table->repeated) return {};
+    const std::string_view digits = path.substr(open + 1, close - open - 1);
+    std::size_t n = 0;
+    const auto parsed = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+    if (parsed.ec != std::errc() || parsed.ptr != digits.data() + digits.size() || n == 0)
+        return {r, 0,
+                "expected the number of an entry of " + std::string(r->table->path) +
+                    " (from 1), found \"" + clip(digits) + "\" in \"" + clip(path) + "\""};
+    return {r, n - 1, {}};
+}
+
+const InputRow* find_input(std::string_view path) {
+    return resolve_input(path).row;
+}
+
 const InputRow* find_input_by_fortran(std::string_view name) {
+    if (name.empty()) return nullptr;
     for (const auto& r : input_schema())
         if (r.fortran == name) return &r;
     return nullptr;
+}
+
+std::string input_absent(const Case& c, const InputRow& row, std::size_t index) {
+    if (row.table == nullptr) return {};
+    // An entry of a repeated table needs its enclosing tables: the stages
+    // need [decelerator.opening].
+    if (row.table != &kOpening && kOpening.count(c) == 0 && row.path.starts_with(kOpening.path))
+        return "expected a case with a [" + std::string(kOpening.path) +
+               "] table (inflation by stages), found none";
+    const std::size_t n = row.table->count(c);
+    if (index < n) return {};
+    if (!row.table->repeated)
+        return "expected a case with a [" + std::string(row.table->path) + "] table, found none";
+    return "expected an entry of " + std::string(row.table->path) + " from 1 to " +
+           std::to_string(n) + " (the case's [[" + std::string(row.table->path) +
+           "]] entries), found " + std::to_string(index + 1);
+}
+
+std::vector<const InputRow*> rows_of(const InputTable& t) {
+    std::vector<const InputRow*> out;
+    for (const auto& r : input_schema())
+        if (r.table == &t) out.push_back(&r);
+    return out;
+}
+
+const InputTable& opening_table() {
+    return kOpening;
+}
+const InputTable& opening_stage_table() {
+    return kOpeningStages;
+}
+
+std::string entry_path(const InputRow& row, std::size_t index) {
+    if (row.table == nullptr || !row.table->repeated) return std::string(row.path);
+    const std::string p(row.path);
+    const auto at = p.find("[k]");
+    return p.substr(0, at) + "[" + std::to_string(index + 1) + "]" + p.substr(at + 3);
 }
 
 const std::vector<std::string_view>& input_sections() {
@@ -497,6 +703,8 @@ const std::vector<std::string_view>& input_sections() {
         "forebody.aero",
         "decelerator",
         "decelerator.inflation",
+        "decelerator.opening",
+        "decelerator.opening.stages[k]",
         "decelerator.aero",
         "riser",
         "riser.spring_constant",
@@ -521,6 +729,44 @@ std::string_view section_of(const InputRow& row) {
     return best;
 }
 
+const std::vector<TriggerKey>& disreef_trigger_keys() {
+    using Q = DisreefTrigger::Quantity;
+    using D = Dimension;
+    static const std::vector<TriggerKey> keys = {
+        {"time_from_line_stretch", Q::time_from_line_stretch, false, D::time, false, 0, 1e5},
+        {"time", Q::time, false, D::time, false, -1e5, 1e5},
+        {"altitude_below", Q::altitude, true, D::length, false, -5000, 700000},
+        {"altitude_above", Q::altitude, false, D::length, false, -5000, 700000},
+        {"dynamic_pressure_below", Q::dynamic_pressure, true, D::dimensionless, true, 0, 1e8},
+        {"dynamic_pressure_above", Q::dynamic_pressure, false, D::dimensionless, true, 0, 1e8},
+        {"load_below", Q::load, true, D::force, false, 0, 1e9},
+        {"load_above", Q::load, false, D::force, false, 0, 1e9},
+    };
+    return keys;
+}
+
+const TriggerKey* trigger_key_of(const DisreefTrigger& t) {
+    using Q = DisreefTrigger::Quantity;
+    for (const TriggerKey& k : disreef_trigger_keys()) {
+        // Time triggers have one sense: rising.
+        const bool sensed = t.quantity != Q::time && t.quantity != Q::time_from_line_stretch;
+        if (k.quantity == t.quantity && (!sensed || k.falls_below == t.falls_below)) return &k;
+    }
+    return nullptr;
+}
+
+std::string disreef_text(const std::vector<DisreefTrigger>& triggers) {
+    std::string out;
+    for (const DisreefTrigger& t : triggers) {
+        const TriggerKey* k = trigger_key_of(t);
+        char buf[64];
+        const auto r = std::to_chars(buf, buf + sizeof buf, t.value);
+        out += std::string(out.empty() ? "" : ", ") + "{ " + std::string(k ? k->key : "unknown") +
+               " = " + std::string(buf, r.ptr) + " }";
+    }
+    return triggers.size() == 1 ? out : "[" + out + "]";
+}
+
 std::string_view kind_name(InputKind k) {
     switch (k) {
         case InputKind::text:
@@ -533,6 +779,10 @@ std::string_view kind_name(InputKind k) {
             return "column";
         case InputKind::grid:
             return "table";
+        case InputKind::flag:
+            return "flag";
+        case InputKind::triggers:
+            return "triggers";
     }
     return {};
 }
@@ -558,7 +808,13 @@ std::string with_unit(std::string text, std::string_view unit) {
 }  // namespace
 
 std::string range_text(const InputRow& row) {
-    if (row.kind == InputKind::text) return {};
+    if (row.kind == InputKind::text || row.kind == InputKind::triggers) return {};
+    if (row.kind == InputKind::flag) {
+        if (row.words.empty()) return "true or false";
+        const auto bar = row.words.find('|');
+        return "\"" + std::string(row.words.substr(0, bar)) + "\" or \"" +
+               std::string(row.words.substr(bar + 1)) + "\"";
+    }
     const double f = message_scale(row);
     const auto unit = message_unit(row);
     if (row.high == kLatest) return with_unit("≥ " + number(row.low * f), unit);
@@ -591,6 +847,14 @@ std::string schema_markdown() {
          {"decelerator", "decelerator.inflation"},
          "`deck_only` holds what the 1973 program reads but does not use, so that a converted "
          "deck carries every card; hand-written cases leave it out."},
+        {"`decelerator.opening`: inflation by stages (optional; docs/inflation.md)",
+         {"decelerator.opening", "decelerator.opening.stages[k]"},
+         "Given, it replaces the inflation table in the dynamics, from line stretch at "
+         "`run.start_time`; the table is then optional. `stages` is an array of tables "
+         "(`[[decelerator.opening.stages]]`, the last full open); an input of stage k is named "
+         "`decelerator.opening.stages[k].KEY`, stages from 1 "
+         "(`decelerator.opening.stages[2].fill_constant`), in messages, in `[dispersions]` and "
+         "from Python. These inputs are not in a deck."},
         {"`riser`", {"riser", "riser.spring_constant"}, ""},
         {"`bridle` (all required)", {"bridle"}, ""},
         {"`suspension_lines` (all required)", {"suspension_lines"}, ""},
@@ -615,13 +879,14 @@ std::string schema_markdown() {
             if (std::find(g.sections.begin(), g.sections.end(), section_of(r)) == g.sections.end())
                 continue;
             std::string dflt(r.default_value);
-            if (dflt != "required" && dflt != "still air" && !dflt.empty() &&
-                (dflt.front() < '0' || dflt.front() > '9') && dflt.front() != '"')
+            if (dflt != "required" && dflt != "still air" && dflt != "none" && !dflt.empty() &&
+                (dflt.front() < '0' || dflt.front() > '9'))
                 dflt = "`" + dflt + "`";
-            if (dflt == "\"\"") dflt = "`\"\"`";
             std::string range = range_text(r);
-            if (!r.range_reason.empty()) range += " (" + std::string(r.range_reason) + ")";
-            out += "| `" + std::string(r.path) + "` | " + std::string(r.fortran) + " | " +
+            if (!r.range_reason.empty() && r.kind != InputKind::flag)
+                range += " (" + std::string(r.range_reason) + ")";
+            const std::string fortran = r.fortran.empty() ? "—" : std::string(r.fortran);
+            out += "| `" + std::string(r.path) + "` | " + fortran + " | " +
                    std::string(kind_name(r.kind)) + " | " +
                    (r.dimension == Dimension::dimensionless
                         ? std::string("none")

@@ -14,6 +14,14 @@
 //
 // Rows are in the order of a case file's sections (the order the writer
 // writes them); deck_order() gives them in the order of the deck's cards.
+//
+// A row may lie in a table the case can leave out or repeat (InputTable):
+// [decelerator.opening] (optional) and its [[decelerator.opening.stages]]
+// (an array of tables). Such a row's path names the entry by a placeholder,
+// `decelerator.opening.stages[k].fill_constant`; an input of a case names it
+// by number, from 1 as the messages do: `decelerator.opening.stages[2].fill_constant`
+// (resolve_input()). These rows are not in a deck (no FORTRAN name, not in
+// deck_order()).
 #pragma once
 
 #include <cstddef>
@@ -27,11 +35,13 @@
 namespace paraload {
 
 enum class InputKind {
-    text,     // a string
-    real,     // a number (a quantity of the row's dimension)
-    integer,  // a whole number (steps)
-    column,   // a column of a 1-D table (an array of quantities)
-    grid,     // a 2-D coefficient table: one row per Mach number, one value per angle
+    text,      // a string
+    real,      // a number (a quantity of the row's dimension)
+    integer,   // a whole number (steps)
+    column,    // a column of a 1-D table (an array of quantities)
+    grid,      // a 2-D coefficient table: one row per Mach number, one value per angle
+    flag,      // true or false (or one of two words, InputRow::words)
+    triggers,  // a list of disreef triggers ({ time_from_line_stretch = "10 s" }, ...)
 };
 
 // The physical sign every value of the input must have (whatever its
@@ -51,7 +61,16 @@ struct DeckField {
     int order = 0;  // the common part: the array's place among the common cards (from 1)
 };
 
-// How a row reaches its Case member: exactly one of these is set, by kind.
+// A table of inputs that a case may leave out (`repeated` false: none or
+// one) or repeat (an array of tables, entries numbered from 1).
+struct InputTable {
+    std::string_view path;  // "decelerator.opening", "decelerator.opening.stages"
+    bool repeated = false;
+    std::size_t (*count)(const Case&) = nullptr;  // the entries the case has
+};
+
+// How a row reaches its Case member: exactly one of these is set, by kind
+// (the `_in` ones for a row of an InputTable).
 struct InputAccess {
     double& (*real)(Case&) = nullptr;
     int& (*integer)(Case&) = nullptr;
@@ -61,6 +80,11 @@ struct InputAccess {
     // A grid axis shared by a body's four tables is held by each of them:
     // after a set, the axis of the first is copied to the others.
     void (*after_set)(Case&) = nullptr;
+    // A row of an InputTable: the member in entry `index` (from 0; 0 for a
+    // table that is not repeated), which the case must have.
+    double& (*real_in)(Case&, std::size_t) = nullptr;
+    bool& (*flag_in)(Case&, std::size_t) = nullptr;
+    std::vector<DisreefTrigger>& (*triggers_in)(Case&, std::size_t) = nullptr;
 };
 
 struct InputRow {
@@ -83,6 +107,12 @@ struct InputRow {
     // abscissa, and for the Mach and angle axes of coefficient tables).
     std::string_view abscissa;
     InputAccess access;
+    // The optional or repeated table the row lies in; nullptr for a row
+    // every case has.
+    const InputTable* table = nullptr;
+    // A flag written as one of two words: "false-word|true-word"
+    // ("steady|peak"); empty: true or false.
+    std::string_view words = {};
 
     bool required() const { return default_value == "required"; }
     // The angle and angular-rate inputs: written, printed and given in
@@ -99,16 +129,61 @@ const std::vector<InputRow>& input_schema();
 // cards field by field): the order validation reports in.
 const std::vector<const InputRow*>& deck_order();
 
-// The row at `path` or of FORTRAN name `name`; nullptr when none.
+// The row at `path` or of FORTRAN name `name`; nullptr when none. `path`
+// may name a table's entry by number (`decelerator.opening.stages[2].drag_area`
+// finds the row `decelerator.opening.stages[k].drag_area`).
 const InputRow* find_input(std::string_view path);
 const InputRow* find_input_by_fortran(std::string_view name);
+
+// The row at `path` and the entry it names (from 0), or why it names none.
+struct ResolvedInput {
+    const InputRow* row = nullptr;
+    std::size_t index = 0;
+    // Empty when `path` is one input; else "expected ..., found ..." (an
+    // entry's number missing, 0, or not a number).
+    std::string error;
+};
+ResolvedInput resolve_input(std::string_view path);
+
+// Whether case `c` has the entry `index` of the row's table (always, for a
+// row not in one); else why not, as "expected ..., found ...".
+std::string input_absent(const Case& c, const InputRow& row, std::size_t index);
+
+// The rows of table `t` (the opening's, a stage's), in file order.
+std::vector<const InputRow*> rows_of(const InputTable& t);
+
+// The opening's tables ([decelerator.opening], its stages).
+const InputTable& opening_table();
+const InputTable& opening_stage_table();
+
+// A row's value for entry `index` as the path of that entry names it:
+// "decelerator.opening.stages[2].drag_area".
+std::string entry_path(const InputRow& row, std::size_t index);
 
 // The sections of a case file, in file order ("forebody", "forebody.aero",
 // ...); a row belongs to the longest of them that prefixes its path.
 const std::vector<std::string_view>& input_sections();
 std::string_view section_of(const InputRow& row);
 
-// "real", "integer", "text", "column", "table".
+// The keys of a disreef trigger (`{ time_from_line_stretch = "10 s" }`, a
+// table of one key): the quantity, its sense, the value's dimension and
+// plausible range (SI; dynamic pressures in Pa, which no Dimension has).
+struct TriggerKey {
+    std::string_view key;
+    DisreefTrigger::Quantity quantity;
+    bool falls_below;
+    Dimension dimension;
+    bool pressure;
+    double low, high;
+};
+const std::vector<TriggerKey>& disreef_trigger_keys();
+const TriggerKey* trigger_key_of(const DisreefTrigger& t);
+
+// The triggers as TOML, values in SI: `{ time_from_line_stretch = 10 }`,
+// `[{ ... }, { ... }]` for several, `[]` for none.
+std::string disreef_text(const std::vector<DisreefTrigger>& triggers);
+
+// "real", "integer", "text", "column", "table", "flag", "triggers".
 std::string_view kind_name(InputKind k);
 
 // The row's plausible range as text, in the units a user reads it in

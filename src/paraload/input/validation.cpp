@@ -224,6 +224,9 @@ class Checker {
                     break;
                 case InputKind::grid:
                     break;  // with the Mach numbers
+                case InputKind::flag:
+                case InputKind::triggers:
+                    break;  // rows of the opening's tables: table_rows()
             }
             if (problems.size() > before) refused.insert(std::string(row.fortran));
         }
@@ -416,21 +419,44 @@ void relations(Checker& k, const Case& c) {
     }
 }
 
+// The own checks of the rows of optional and repeated tables (the opening's),
+// for every entry the case has, named by path: they are not in a deck.
+void table_rows(Checker& k, const Case& c) {
+    Case& m = const_cast<Case&>(c);  // read only
+    for (const InputRow& row : input_schema()) {
+        if (row.table == nullptr || row.kind != InputKind::real) continue;
+        if (!input_absent(c, row, 0).empty()) continue;
+        const std::size_t n = row.table->count(c);
+        for (std::size_t i = 0; i < n; ++i)
+            k.value(row, entry_path(row, i), row.access.real_in(m, i));
+    }
+}
+
 }  // namespace
 
 std::vector<InputProblem> validate_case(const Case& c) {
     Checker k;
     k.rows(c);
+    table_rows(k, c);
     relations(k, c);
     return std::move(k.problems);
 }
 
-std::vector<InputProblem> check_input(const Case& c, const InputRow& row) {
+std::vector<InputProblem> check_input(const Case& c, const InputRow& row, std::size_t index) {
     Checker k(true);
     Case& m = const_cast<Case&>(c);  // read only
-    const std::string path(row.path);
+    const std::string path = entry_path(row, index);
+    if (row.table != nullptr) {
+        if (const std::string absent = input_absent(c, row, index); !absent.empty())
+            k.add(path, absent);
+        else if (row.kind == InputKind::real)
+            k.value(row, path, row.access.real_in(m, index));
+        return std::move(k.problems);
+    }
     switch (row.kind) {
         case InputKind::text:
+        case InputKind::flag:
+        case InputKind::triggers:
             break;
         case InputKind::real:
             k.value(row, path, row.access.real(m));

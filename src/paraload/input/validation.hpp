@@ -15,6 +15,7 @@
 // are left empty for the reader to fill.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ std::vector<InputProblem> validate_case(const Case& c);
 // range; a table's abscissae increasing), not its relations to others.
 // Fields are named by key path (`decelerator.inflation.area[3]`,
 // `forebody.aero.axial[2][5]`, elements from 1).
-std::vector<InputProblem> check_input(const Case& c, const InputRow& row);
+// A row of an optional or repeated table is checked in entry `index` (from
+// 0), which the case must have (else the problem says so).
+std::vector<InputProblem> check_input(const Case& c, const InputRow& row, std::size_t index = 0);
 
 }  // namespace paraload

@@ -194,7 +194,7 @@ class RunReader {
         const bool staged = given("decelerator.opening");
         const bool table_given = given("decelerator.inflation");
         read_decelerator_tables(c.decelerator, !staged || table_given);
-        read_opening(c.decelerator);
+        read_opening(c);
         read_scalars(c, "decelerator.deck_only.");
         read_scalars(c, "riser.");
         read_spring_constant(c.riser);
@@ -206,13 +206,7 @@ class RunReader {
         read_scalars(c, "run.");
         c.origin = {file_, run_number_, layers_.front().line > 0 ? layers_.front().line : 1};
         if (staged && !table_given) {
-            // Inflation by stages without a table: a one-point table, not
-            // read by the dynamics, stands in for the listing's echo and the
-            // checks that read it (its added mass 0, the least there is).
-            InflationSchedule& inf = c.decelerator.inflation;
-            const double inertia =
-                c.decelerator.opening ? c.decelerator.opening->pitch_inertia : 1.;
-            inf = {{c.run.start_time}, {0.}, {0.}, {inertia > 0. ? inertia : 1.}};
+            c.decelerator.inflation = opening_stand_in_table(c);
         }
         validate(c);
         return run;
@@ -547,7 +541,7 @@ class RunReader {
 
     void read_titles(Case& c) {
         for (const InputRow& r : input_schema())
-            if (r.kind == InputKind::text) r.access.text(c) = text(r.path);
+            if (r.kind == InputKind::text && r.table == nullptr) r.access.text(c) = text(r.path);
     }
 
     // The real and integer inputs whose paths start with `prefix` (and not
@@ -559,6 +553,7 @@ class RunReader {
             if (!r.path.starts_with(prefix) || (!except.empty() && r.path.starts_with(except)))
                 continue;
             if (r.kind != InputKind::real && r.kind != InputKind::integer) continue;
+            if (r.table != nullptr) continue;  // the opening's: read_opening()
             if (find_input(r.default_value) && !read_.count(std::string(r.default_value))) {
                 later.push_back(&r);
                 continue;
@@ -748,9 +743,11 @@ class RunReader {
 
     // --- decelerator.opening: inflation by stages ----------------------------
     //
-    // An optional table with an array of stage tables; not rows of the input
-    // schema (which holds one value or column per row), so read here with
-    // the same forms of value and message (docs/case-format.md).
+    // An optional table with an array of stage tables: the rows of the
+    // schema's opening tables (input_schema(), InputRow::table), read here
+    // with the table's forms of value and message (a range in the expected
+    // form, the stage's line for a missing key). A new key of either table
+    // is a new schema row; nothing here changes.
 
     // A quantity of `dim` at `n` (a number in SI or a string with a unit;
     // dynamic pressures: a number in Pa or a string in Pa, kPa, N/m^2,
@@ -813,57 +810,26 @@ class RunReader {
     }
 
     void opening_table_keys(const toml::table& t, const std::string& display,
-                            std::initializer_list<std::string_view> keys) {
+                            const std::vector<std::string>& keys) {
         for (auto&& [k, node] : t) {
             const std::string key(k.str());
             if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
             std::string list;
-            for (std::string_view name : keys)
-                list += (list.empty() ? "" : ", ") + std::string(name);
+            for (const std::string& name : keys) list += (list.empty() ? "" : ", ") + name;
             add(static_cast<int>(k.source().begin.line), display + "." + clip(key),
                 "expected a key of " + display + " (" + list + "), found the unknown key \"" +
                     clip(key) + "\"");
         }
     }
 
-    std::optional<bool> opening_flag(const toml::table& t, const char* key,
-                                     const std::string& display) {
-        const toml::node* n = t.get(key);
-        if (n == nullptr) return std::nullopt;
-        if (const auto* b = n->as_boolean()) return b->get();
-        add(line_of(*n), display + "." + key, "expected true or false, found " + describe(*n));
-        return std::nullopt;
-    }
-
     // One disreef trigger: a table with one key naming the quantity.
     void read_trigger(const toml::node& n, const std::string& display,
                       std::vector<DisreefTrigger>& out) {
-        using Q = DisreefTrigger::Quantity;
-        struct Kind {
-            const char* key;
-            Q quantity;
-            bool below;
-            Dimension dim;
-            bool pressure;
-            double low, high;
-        };
-        static const Kind kKinds[] = {
-            {"time_from_line_stretch", Q::time_from_line_stretch, false, Dimension::time, false, 0,
-             1e5},
-            {"time", Q::time, false, Dimension::time, false, -1e5, 1e5},
-            {"altitude_below", Q::altitude, true, Dimension::length, false, -5000, 700000},
-            {"altitude_above", Q::altitude, false, Dimension::length, false, -5000, 700000},
-            {"dynamic_pressure_below", Q::dynamic_pressure, true, Dimension::dimensionless, true, 0,
-             1e8},
-            {"dynamic_pressure_above", Q::dynamic_pressure, false, Dimension::dimensionless, true,
-             0, 1e8},
-            {"load_below", Q::load, true, Dimension::force, false, 0, 1e9},
-            {"load_above", Q::load, false, Dimension::force, false, 0, 1e9},
-        };
-        const std::string expected =
-            "a trigger: a table with one of time_from_line_stretch, time, altitude_below, "
-            "altitude_above, dynamic_pressure_below, dynamic_pressure_above, load_below, "
-            "load_above (such as { time_from_line_stretch = \"10 s\" })";
+        std::string names;
+        for (const TriggerKey& kind : disreef_trigger_keys())
+            names += (names.empty() ? "" : ", ") + std::string(kind.key);
+        const std::string expected = "a trigger: a table with one of " + names +
+                                     " (such as { time_from_line_stretch = \"10 s\" })";
         const auto* t = n.as_table();
         if (t == nullptr || t->size() != 1) {
             add(line_of(n), display,
@@ -874,19 +840,102 @@ class RunReader {
         const auto first = t->begin();
         const toml::key& k = first->first;
         const toml::node& value = first->second;
-        for (const Kind& kind : kKinds) {
+        for (const TriggerKey& kind : disreef_trigger_keys()) {
             if (k.str() != kind.key) continue;
-            const auto v = opening_value(&value, display + "." + kind.key, kind.dim, kind.pressure,
+            const std::string key(kind.key);
+            const auto v = opening_value(&value, display + "." + key, kind.dimension, kind.pressure,
                                          kind.low, kind.high, false, line_of(n));
-            if (v) out.push_back({kind.quantity, kind.below, *v});
+            if (v) out.push_back({kind.quantity, kind.falls_below, *v});
             return;
         }
         add(static_cast<int>(k.source().begin.line), display + "." + clip(k.str()),
             "expected " + expected + ", found the unknown key \"" + clip(k.str()) + "\"");
     }
 
-    void read_opening(Decelerator& d) {
-        const Lookup l = find("decelerator.opening");
+    static std::string key_of(const InputRow& r) {
+        return std::string(r.path.substr(r.path.rfind('.') + 1));
+    }
+
+    // The keys of an opening's table: its rows' and its inner tables'.
+    static std::vector<std::string> table_keys(const InputTable& t) {
+        std::vector<std::string> keys;
+        for (const InputRow* r : rows_of(t)) keys.push_back(key_of(*r));
+        const InputTable& stages = opening_stage_table();
+        if (&t == &opening_table())
+            keys.emplace_back(stages.path.substr(stages.path.rfind('.') + 1));
+        return keys;
+    }
+
+    // Row `r`'s key of table `t` (at `where`; `line`, the table's, for a
+    // missing key) into entry `index` of the case's opening, or its default
+    // when absent; false when refused.
+    bool opening_input(const toml::table& t, const std::string& where, int line, const InputRow& r,
+                       Case& c, std::size_t index) {
+        const std::string key = key_of(r);
+        const std::string display = where + "." + key;
+        const toml::node* n = t.get(key);
+        switch (r.kind) {
+            case InputKind::real: {
+                if (n == nullptr && !r.required()) {
+                    double v = 0;
+                    const auto d = r.default_value;
+                    std::from_chars(d.data(), d.data() + d.size(), v);
+                    r.access.real_in(c, index) = v;
+                    return true;
+                }
+                // `> 0` when the sign is positive from a range that starts at 0.
+                const bool low_open = r.sign == Sign::positive && r.low <= 0;
+                const auto v =
+                    opening_value(n, display, r.dimension, false, r.low, r.high, low_open, line);
+                if (v) r.access.real_in(c, index) = *v;
+                return v.has_value();
+            }
+            case InputKind::flag: {
+                const auto bar = r.words.find('|');
+                const std::string no =
+                    r.words.empty() ? "false" : std::string(r.words.substr(0, bar));
+                const std::string yes =
+                    r.words.empty() ? "true" : std::string(r.words.substr(bar + 1));
+                bool& flag = r.access.flag_in(c, index);
+                if (n == nullptr) {
+                    flag = r.default_value == yes || r.default_value == "\"" + yes + "\"";
+                    return true;
+                }
+                if (r.words.empty() && n->as_boolean()) {
+                    flag = n->as_boolean()->get();
+                    return true;
+                }
+                const auto* s = r.words.empty() ? nullptr : n->as_string();
+                if (s && (s->get() == no || s->get() == yes)) {
+                    flag = s->get() == yes;
+                    return true;
+                }
+                add(line_of(*n), display,
+                    "expected " + std::string(r.range_reason) + ", found " + describe(*n));
+                return false;
+            }
+            case InputKind::triggers: {
+                auto& out = r.access.triggers_in(c, index);
+                if (n == nullptr) return true;
+                const std::size_t before = problems.size();
+                if (const auto* list = n->as_array()) {
+                    for (std::size_t k = 0; k < list->size(); ++k)
+                        read_trigger(*list->get(k), display + "[" + std::to_string(k + 1) + "]",
+                                     out);
+                } else {
+                    read_trigger(*n, display, out);
+                }
+                return problems.size() == before;
+            }
+            default:
+                return false;  // no such row in an opening's table
+        }
+    }
+
+    // [decelerator.opening] and its stages, row by row of the schema's
+    // opening tables; the relations between them at the stages' lines.
+    void read_opening(Case& c) {
+        const Lookup l = find(opening_table().path);
         if (l.node == nullptr) return;
         const std::string at = l.display;
         const auto* t = l.node->as_table();
@@ -896,104 +945,48 @@ class RunReader {
                     describe(*l.node));
             return;
         }
-        opening_table_keys(
-            *t, at,
-            {"nominal_diameter", "initial_drag_area", "pitch_inertia", "projected_diameter_ratio",
-             "depth_ratio", "apparent_mass_coefficient", "include_enclosed_air", "stages"});
-        OpeningModel o;
+        opening_table_keys(*t, at, table_keys(opening_table()));
+        c.decelerator.opening.emplace();
         const int line = l.line;
-        auto value = [&](const toml::table& tab, const char* key, const std::string& where,
-                         Dimension dim, double low, double high, bool low_open,
-                         std::optional<double> fallback, int table_line, bool& ok) {
-            const toml::node* n = tab.get(key);
-            if (n == nullptr && fallback) return *fallback;
-            const auto v =
-                opening_value(n, where + "." + key, dim, false, low, high, low_open, table_line);
-            if (!v) ok = false;
-            return v.value_or(0.);
-        };
         bool ok = true;
-        o.nominal_diameter = value(*t, "nominal_diameter", at, Dimension::length, 0, 1000, true,
-                                   std::nullopt, line, ok);
-        o.initial_drag_area =
-            value(*t, "initial_drag_area", at, Dimension::area, 0, 1e5, false, 0., line, ok);
-        o.pitch_inertia = value(*t, "pitch_inertia", at, Dimension::inertia, 0, 1e12, true,
-                                std::nullopt, line, ok);
-        o.projected_diameter_ratio = value(*t, "projected_diameter_ratio", at,
-                                           Dimension::dimensionless, 0, 2, true, 0.67, line, ok);
-        o.depth_ratio =
-            value(*t, "depth_ratio", at, Dimension::dimensionless, 0, 10, true, 1., line, ok);
-        o.apparent_mass_coefficient = value(*t, "apparent_mass_coefficient", at,
-                                            Dimension::dimensionless, 0, 10, false, 1., line, ok);
-        if (const auto f = opening_flag(*t, "include_enclosed_air", at))
-            o.include_enclosed_air = *f;
-        const toml::node* stages = t->get("stages");
+        for (const InputRow* r : rows_of(opening_table()))
+            ok = opening_input(*t, at, line, *r, c, 0) && ok;
+        const std::string stages_key = table_keys(opening_table()).back();
+        const toml::node* stages = t->get(stages_key);
         const auto* array = stages ? stages->as_array() : nullptr;
         if (array == nullptr || array->empty()) {
-            add(stages ? line_of(*stages) : line, at + ".stages",
+            add(stages ? line_of(*stages) : line, at + "." + stages_key,
                 "expected an array of stage tables ([[decelerator.opening.stages]] entries, the "
                 "last full open), found " +
                     (stages ? (array ? std::string("an empty array") : describe(*stages))
                             : std::string("no value (the key is required)")));
+            c.decelerator.opening.reset();
             return;
         }
         std::vector<int> stage_lines;
         for (std::size_t i = 0; i < array->size(); ++i) {
             const toml::node& e = *array->get(i);
-            const std::string where = at + ".stages[" + std::to_string(i + 1) + "]";
+            const std::string where = at + "." + stages_key + "[" + std::to_string(i + 1) + "]";
+            c.decelerator.opening->stages.emplace_back();
+            stage_lines.push_back(line_of(e));
             const auto* st = e.as_table();
             if (st == nullptr) {
                 add(line_of(e), where, "expected a stage table, found " + describe(e));
                 ok = false;
                 continue;
             }
-            const int sl = line_of(e);
-            stage_lines.push_back(sl);
-            opening_table_keys(
-                *st, where,
-                {"drag_area", "fill_constant", "fill_constant_to", "velocity_exponent",
-                 "growth_exponent", "overinflation", "deflation_time", "skipped", "disreef"});
-            OpeningStage s;
-            s.drag_area =
-                value(*st, "drag_area", where, Dimension::area, 0, 1e5, true, std::nullopt, sl, ok);
-            s.fill_constant = value(*st, "fill_constant", where, Dimension::dimensionless, 0, 1000,
-                                    true, std::nullopt, sl, ok);
-            if (const toml::node* n = st->get("fill_constant_to")) {
-                const auto* text = n->as_string();
-                if (text && (text->get() == "steady" || text->get() == "peak")) {
-                    s.fill_to_peak = text->get() == "peak";
-                } else {
-                    add(line_of(*n), where + ".fill_constant_to",
-                        "expected \"steady\" (n measured to the stage's steady drag area) or "
-                        "\"peak\" (to its overinflation peak), found " +
-                            describe(*n));
-                    ok = false;
-                }
-            }
-            s.velocity_exponent = value(*st, "velocity_exponent", where, Dimension::dimensionless,
-                                        0, 3, false, 1., sl, ok);
-            s.growth_exponent = value(*st, "growth_exponent", where, Dimension::dimensionless, 0,
-                                      20, true, 2., sl, ok);
-            s.overinflation = value(*st, "overinflation", where, Dimension::dimensionless, 1, 5,
-                                    false, 1., sl, ok);
-            s.deflation_time =
-                value(*st, "deflation_time", where, Dimension::time, 0, 1e5, false, 0., sl, ok);
-            if (const auto f = opening_flag(*st, "skipped", where)) s.skipped = *f;
-            if (const toml::node* n = st->get("disreef")) {
-                const std::size_t before = problems.size();
-                if (const auto* list = n->as_array()) {
-                    for (std::size_t k = 0; k < list->size(); ++k)
-                        read_trigger(*list->get(k),
-                                     where + ".disreef[" + std::to_string(k + 1) + "]", s.disreef);
-                } else {
-                    read_trigger(*n, where + ".disreef", s.disreef);
-                }
-                if (problems.size() != before) ok = false;
-            }
-            o.stages.push_back(std::move(s));
+            opening_table_keys(*st, where, table_keys(opening_stage_table()));
+            for (const InputRow* r : rows_of(opening_stage_table()))
+                ok = opening_input(*st, where, line_of(e), *r, c, i) && ok;
         }
-        if (!ok) return;
-        // The relations between the inputs, at the stage's line.
+        if (!ok || !opening_relations(*c.decelerator.opening, at, line, stage_lines))
+            c.decelerator.opening.reset();
+    }
+
+    // The relations between the opening's inputs, at the stages' lines, then
+    // anything else the component refuses; true when none fails.
+    bool opening_relations(const OpeningModel& o, const std::string& at, int line,
+                           const std::vector<int>& stage_lines) {
         bool related = true;
         double previous = o.initial_drag_area;
         std::string previous_name = "initial_drag_area";
@@ -1024,15 +1017,12 @@ class RunReader {
                 related = false;
             }
         }
-        // Anything else the component refuses.
-        if (related)
-            for (const std::string& message : check_opening_input(o)) {
-                related = false;
-                const std::string field = message.substr(0, message.find(':'));
-                add(line, at + "." + field,
-                    "expected " + message.substr(field.size() + 2) + ", found otherwise");
-            }
-        if (related) d.opening = std::move(o);
+        if (!related) return false;
+        for (const OpeningProblem& p : check_opening_input(o)) {
+            related = false;
+            add(line, at + "." + p.field, "expected " + p.message + ", found otherwise");
+        }
+        return related;
     }
 
     // --- validate_case(), in key paths --------------------------------------
@@ -1480,6 +1470,11 @@ std::optional<TextProblem> unsafe_text(std::string_view t) {
 }
 
 }  // namespace
+
+InflationSchedule opening_stand_in_table(const Case& c) {
+    const double inertia = c.decelerator.opening ? c.decelerator.opening->pitch_inertia : 1.;
+    return {{c.run.start_time}, {0.}, {0.}, {inertia > 0. ? inertia : 1.}};
+}
 
 std::string format_case_problem(const InputProblem& p) {
     std::string s = p.file;

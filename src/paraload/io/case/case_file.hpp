@@ -44,6 +44,12 @@ CaseFile read_case_file(const std::string& path);
 // Parses the text of a case file named `file_name`. Throws CaseFileError.
 CaseFile parse_case_toml(std::string_view text, const std::string& file_name);
 
+// The inflation table a case with [decelerator.opening] and no
+// [decelerator.inflation] gets: one point at run.start_time, not read by the
+// dynamics, for the listing's echo and the checks that read it (its added
+// mass 0, the least there is). The writer leaves such a table out.
+InflationSchedule opening_stand_in_table(const Case& c);
+
 // `FILE:line N: key.path: expected ..., found ...` (the location and the key
 // path left out when empty).
 std::string format_case_problem(const InputProblem& p);

@@ -25,6 +25,9 @@ const std::vector<CaseKey>& case_keys() {
                 case InputKind::grid:
                     kind = KeyKind::grid;
                     break;
+                case InputKind::flag:
+                case InputKind::triggers:
+                    continue;  // the opening's: not in a deck, nor in deck_order()
             }
             v.push_back({r->path, r->fortran, kind, r->dimension, r->comment});
         }

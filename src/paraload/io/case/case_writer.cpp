@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "paraload/input/schema.hpp"
+#include "paraload/io/case/case_file.hpp"
 #include "paraload/model_options.hpp"
 
 namespace paraload {
@@ -62,7 +63,8 @@ struct Entry {
 };
 
 struct Section {
-    std::string name;
+    std::string name;    // the path of its keys: "decelerator", "decelerator.opening.stages[2]"
+    std::string header;  // "[decelerator]", "[[decelerator.opening.stages]]"
     std::vector<Entry> entries;
 };
 
@@ -70,8 +72,8 @@ std::string comment_for(const std::string& path, const std::string& unit) {
     const InputRow* r = find_input(path);
     if (r == nullptr) return {};
     std::string c(r->fortran);
-    if (!unit.empty()) c += " [" + unit + "]";
-    return c + " " + std::string(r->comment);
+    if (!unit.empty()) c += (c.empty() ? "[" : " [") + unit + "]";
+    return c + (c.empty() ? "" : " ") + std::string(r->comment);
 }
 
 Dimension dimension_at(const std::string& path) {
@@ -112,7 +114,10 @@ class Builder {
   public:
     std::vector<Section> sections;
 
-    void section(std::string name) { sections.push_back({std::move(name), {}}); }
+    void section(std::string name, std::string header = {}) {
+        if (header.empty()) header = "[" + name + "]";
+        sections.push_back({std::move(name), std::move(header), {}});
+    }
 
     std::string path(const std::string& key) const { return sections.back().name + "." + key; }
 
@@ -190,6 +195,29 @@ class Builder {
         }
     }
 
+    // A flag: true or false, or one of the row's two words.
+    void flag(const std::string& key, const InputRow& r, bool value) {
+        std::string text = value ? "true" : "false";
+        if (!r.words.empty()) {
+            const auto bar = r.words.find('|');
+            text =
+                toml_string(std::string(value ? r.words.substr(bar + 1) : r.words.substr(0, bar)));
+        }
+        add({key, text, {}, comment_for(path(key), ""), false});
+    }
+
+    // Disreef triggers, values in SI: one inline table, or an array of them.
+    void triggers(const std::string& key, const std::vector<DisreefTrigger>& list) {
+        std::vector<std::string> items;
+        for (const DisreefTrigger& t : list) {
+            const TriggerKey* k = trigger_key_of(t);
+            items.push_back("{ " + std::string(k ? k->key : "unknown") + " = " +
+                            toml_number(t.value) + " }");
+        }
+        const std::string value = items.size() == 1 ? items.front() : join_array(items);
+        add({key, value, {}, comment_for(path(key), ""), false});
+    }
+
     // A coefficient table: one row per Mach number.
     void grid(const std::string& key, const Table2D& t) {
         const std::size_t columns = t.alpha.size();
@@ -212,14 +240,68 @@ class Builder {
     void add(Entry e) { sections.back().entries.push_back(std::move(e)); }
 };
 
+// The rows of an opening's table, entry `index`: a stage's triggers only
+// when it has some (the default: none).
+void table_entries(Builder& b, Case& m, const InputTable& t, std::size_t index) {
+    for (const InputRow* r : rows_of(t)) {
+        const std::string key(r->path.substr(r->path.rfind('.') + 1));
+        switch (r->kind) {
+            case InputKind::real:
+                b.quantity(key, r->access.real_in(m, index));
+                break;
+            case InputKind::flag:
+                b.flag(key, *r, r->access.flag_in(m, index));
+                break;
+            case InputKind::triggers:
+                if (!r->access.triggers_in(m, index).empty())
+                    b.triggers(key, r->access.triggers_in(m, index));
+                break;
+            default:
+                break;  // no such row in an opening's table
+        }
+    }
+}
+
+// [decelerator.opening] and one [[decelerator.opening.stages]] per stage.
+void opening_sections(Builder& b, Case& m) {
+    if (!m.decelerator.opening) return;
+    const InputTable& top = opening_table();
+    b.section(std::string(top.path));
+    table_entries(b, m, top, 0);
+    const InputTable& stages = opening_stage_table();
+    for (std::size_t i = 0; i < m.decelerator.opening->stages.size(); ++i) {
+        b.section(std::string(stages.path) + "[" + std::to_string(i + 1) + "]",
+                  "[[" + std::string(stages.path) + "]]");
+        table_entries(b, m, stages, i);
+    }
+}
+
 // The schema's rows in file order: each in its section, the columns of one
-// table (an abscissa and the columns against it) written side by side.
+// table (an abscissa and the columns against it) written side by side. A
+// case with [decelerator.opening] and the stand-in inflation table the reader
+// gives it leaves the table out.
 std::vector<Section> sections_of(const Case& c) {
     Builder b;
     Case& m = const_cast<Case&>(c);  // read only: the access is by reference
     const auto& rows = input_schema();
+    const auto& inf = c.decelerator.inflation;
+    const InflationSchedule stand_in = opening_stand_in_table(c);
+    const bool stand_in_table =
+        c.decelerator.opening && inf.time == stand_in.time && inf.area == stand_in.area &&
+        inf.added_mass == stand_in.added_mass && inf.pitch_inertia == stand_in.pitch_inertia;
+    bool opening_written = false;
     for (std::size_t i = 0; i < rows.size();) {
         const InputRow& r = rows[i];
+        if (r.table != nullptr) {
+            if (!opening_written) opening_sections(b, m);
+            opening_written = true;
+            ++i;
+            continue;
+        }
+        if (stand_in_table && section_of(r) == "decelerator.inflation") {
+            ++i;
+            continue;
+        }
         const std::string section(section_of(r));
         if (b.sections.empty() || b.sections.back().name != section) b.section(section);
         const std::string key(r.path.substr(section.size() + 1));
@@ -246,6 +328,9 @@ std::vector<Section> sections_of(const Case& c) {
                 b.series(table);
                 break;
             }
+            case InputKind::flag:
+            case InputKind::triggers:
+                break;  // rows of the opening's tables, above
         }
     }
     return b.sections;
@@ -378,7 +463,7 @@ std::string write_case_toml(const CaseRun& run, const CaseTomlNotes& notes) {
     write_model(out, run.options.equations, run.switches);
     write_integration(out, run.integration);
     for (const Section& s : sections_of(run.input)) {
-        out << "\n[" << s.name << "]\n";
+        out << "\n" << s.header << "\n";
         for (const Entry& e : s.entries) {
             const auto note = notes.inputs.find(s.name + "." + e.key);
             if (note != notes.inputs.end())
@@ -406,7 +491,7 @@ std::string convert_deck_to_toml(const Deck& deck) {
 
     const auto base = sections_of(deck.runs.front());
     for (const Section& s : base) {
-        out << "\n[" << s.name << "]\n";
+        out << "\n" << s.header << "\n";
         for (const Entry& e : s.entries) write_entry(out, e.key, e, true);
     }
     if (n == 1) return out.str();
