@@ -253,6 +253,30 @@ TEST(OpeningSchema, AStageInputIsDispersed) {
     EXPECT_NE(slow.outputs, fast.outputs);
 }
 
+TEST(OpeningSchema, AnUnknownStageOrKeyIsRefusedWithItsLine) {
+    const std::string text = example();
+    const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
+    Case c = parse_case_toml(text, "case.toml").runs.at(0).input;
+    study::SchemaInputs inputs(c);
+    const struct {
+        const char* path;
+        const char* message;
+    } bad[] = {
+        {"decelerator.opening.stages[4].fill_constant",
+         "expected an entry of decelerator.opening.stages from 1 to 3"},
+        {"decelerator.opening.stages[0].fill_constant", "(from 1)"},
+        {"decelerator.opening.stages[1].fill_constant_to", "which is none"},
+        {"decelerator.opening.stages[1].fill_constants", "which is none"},
+    };
+    for (const auto& b : bad) {
+        const std::string with =
+            text + "\n[dispersions.\"" + b.path + "\"]\ndistribution = \"normal\"\nsigma = 1\n";
+        const std::string m = refusal([&] { study::read_dispersions(with, "case.toml", inputs); });
+        EXPECT_NE(m.find("case.toml:line " + std::to_string(line)), std::string::npos) << m;
+        EXPECT_NE(m.find(b.message), std::string::npos) << m;
+    }
+}
+
 std::string case_output_names_at(std::size_t i) {
     return study::case_output_names().at(i);
 }

@@ -167,9 +167,11 @@ class Reader {
         const int line = line_of(t);
         const auto info = schema_.describe(path);
         if (!info) {
+            const std::string why = schema_.why_none(path);
             add(line, field,
-                "expected the path of an input, found \"" + path +
-                    "\", which is none (paraload schema lists them)");
+                why.empty() ? "expected the path of an input, found \"" + path +
+                                  "\", which is none (paraload schema lists them)"
+                            : why);
             return;
         }
         for (const auto& other : d.inputs)

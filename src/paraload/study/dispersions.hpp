@@ -63,6 +63,10 @@ class CaseInputs {
     virtual ~CaseInputs() = default;
     // The input at `path`, or nullopt when the schema has none.
     virtual std::optional<InputInfo> describe(std::string_view path) const = 0;
+    // Why `path`, a row of the schema, names no input of this case ("expected
+    // an entry of decelerator.opening.stages from 1 to 3 ..."); empty when it
+    // does or is no row at all.
+    virtual std::string why_none(std::string_view) const { return {}; }
     // Sets a scalar input to `si`.
     virtual void set(std::string_view path, double si) = 0;
     // Multiplies every value of a table by `factor`.

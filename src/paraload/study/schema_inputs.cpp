@@ -9,8 +9,11 @@
 namespace paraload::study {
 
 std::optional<InputInfo> SchemaInputs::describe(std::string_view path) const {
+    if (!why_none(path).empty()) return std::nullopt;
     const InputRow* row = find_input(path);
-    if (row == nullptr || row->kind == InputKind::text) return std::nullopt;
+    if (row == nullptr || row->kind == InputKind::text || row->kind == InputKind::flag ||
+        row->kind == InputKind::triggers)
+        return std::nullopt;
     InputInfo info;
     info.dimension = row->dimension;
     info.is_table = row->kind == InputKind::column || row->kind == InputKind::grid;
@@ -20,6 +23,13 @@ std::optional<InputInfo> SchemaInputs::describe(std::string_view path) const {
     if (row->low != -open) info.minimum = row->low;
     if (row->high != open) info.maximum = row->high;
     return info;
+}
+
+std::string SchemaInputs::why_none(std::string_view path) const {
+    const ResolvedInput r = resolve_input(path);
+    if (r.row == nullptr) return {};
+    if (!r.error.empty()) return r.error;
+    return input_absent(case_, *r.row, r.index);
 }
 
 void SchemaInputs::set(std::string_view path, double si) {

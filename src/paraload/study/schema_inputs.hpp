@@ -15,6 +15,9 @@ class SchemaInputs : public CaseInputs {
     explicit SchemaInputs(Case& c) : case_(c) {}
     // A text input is not dispersible: none, as for an unknown path.
     std::optional<InputInfo> describe(std::string_view path) const override;
+    // An entry the case lacks (`decelerator.opening.stages[9].drag_area` of
+    // three stages), a bad entry number.
+    std::string why_none(std::string_view path) const override;
     void set(std::string_view path, double si) override;
     void scale(std::string_view path, double factor) override;
 
