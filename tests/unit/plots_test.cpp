@@ -327,6 +327,52 @@ TEST(RunCsv, RoundTripsTheCsvWriterWithSeveralRuns) {
     }
 }
 
+// paraload plot draws the opening figure (drag area and tension) from the
+// CSV's CAAP column: the values are the run's drag area, and the figure's
+// data, script and images are written.
+TEST(RunCsv, TheDragAreaColumnDrawsTheOpeningFigure) {
+    const fs::path dir = fresh_dir("csv_opening");
+    fs::create_directories(dir);
+    const fs::path path = dir / "run.csv";
+    {
+        std::ofstream out(path);
+        write_csv_header(out);
+        write_csv_rows(out, sample().result);
+    }
+    const std::vector<PlotData> runs = read_run_csv(path.string());
+    ASSERT_EQ(runs.size(), 1u);
+    const auto& blocks = sample().result.blocks;
+    ASSERT_EQ(runs[0].CAAP.size(), blocks.size());
+    for (std::size_t i = 0; i < blocks.size(); ++i)
+        EXPECT_EQ(runs[0].CAAP[i], blocks[i].decel_drag_area) << i;
+    EXPECT_GT(*std::max_element(runs[0].CAAP.begin(), runs[0].CAAP.end()), 0.);
+    const std::vector<std::string> written = write_plots((dir / "plots").string(), runs[0]);
+    for (const char* name : {"run1_opening.dat", "run1_opening.gp", "run1_opening.svg"}) {
+        const fs::path p = dir / "plots" / name;
+        EXPECT_TRUE(fs::exists(p)) << p;
+        EXPECT_NE(std::find(written.begin(), written.end(), p.string()), written.end()) << p;
+    }
+    const std::string svg = slurp(dir / "plots" / "run1_opening.svg");
+    EXPECT_NE(svg.find("Drag area [m²]"), std::string::npos);
+    EXPECT_NE(svg.find("Riser tension [N]"), std::string::npos);
+    // A CSV without the column plots as before, without that figure.
+    std::string text = slurp(path);
+    const std::string heading = ",CAAP [";
+    const auto at = text.find(heading);
+    ASSERT_NE(at, std::string::npos) << text.substr(0, 400);
+    const std::size_t column = static_cast<std::size_t>(
+        std::count(text.begin(), text.begin() + static_cast<long>(at), ','));
+    std::istringstream in(text);
+    std::string line, without;
+    while (std::getline(in, line)) {
+        auto fields = split(line, ',');
+        fields.erase(fields.begin() + static_cast<long>(column) + 1);
+        for (std::size_t i = 0; i < fields.size(); ++i) without += (i ? "," : "") + fields[i];
+        without += "\n";
+    }
+    EXPECT_TRUE(parse_run_csv(without, "without.csv").at(0).CAAP.empty());
+}
+
 std::string sample_csv() {
     std::ostringstream csv;
     write_csv_header(csv);

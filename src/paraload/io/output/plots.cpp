@@ -408,7 +408,7 @@ std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
     for (const Figure& f : figures) drawn.emplace_back(f, dat_name);
     if (!d.CAAP.empty() && d.CAAP.size() == rows) {
         std::string opening = "# paraload plot data, run " + std::to_string(d.run_number) +
-                              ": inflation by stages\n# T CAAP TENS\n# [s] [m2] [N]\n";
+                              ": drag area and tension\n# T CAAP TENS\n# [s] [m2] [N]\n";
         for (std::size_t r = 0; r < rows; ++r)
             opening +=
                 shortest(d.T[r]) + ' ' + shortest(d.CAAP[r]) + ' ' + shortest(d.TENS[r]) + '\n';
@@ -416,7 +416,7 @@ std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
         write_file(root / name, opening);
         written.push_back((root / name).string());
         drawn.emplace_back(Figure{run + "_opening",
-                                  "drag area and riser tension (inflation by stages)",
+                                  "drag area and riser tension",
                                   {{2, "Drag area [m²]"}, {3, label_of("TENS")}},
                                   std::max(500, o.png_height * 2 / 3),
                                   false},

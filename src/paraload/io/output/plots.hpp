@@ -48,9 +48,11 @@ struct PlotData {
     // The peak riser tension over every step and its time (RunResult); when
     // absent, the tension figure marks the largest printed TENS.
     std::optional<double> peak_tension, peak_tension_time;
-    // Inflation by stages (decelerator.opening) only: the drag area CAAP
-    // [m^2] per printed block, drawn with the tension in DIR/runN_opening.*
-    // (its own runN_opening.dat: T CAAP TENS). Empty otherwise.
+    // The drag area CAAP [m^2] per printed block, drawn with the tension in
+    // DIR/runN_opening.* (its own runN_opening.dat: T CAAP TENS). From a run:
+    // inflation by stages (decelerator.opening) only. From a CSV (which does
+    // not say how the case inflates): whenever it has the CAAP column, as
+    // paraload's CSV always does. Empty: no such figure.
     std::vector<double> CAAP;
 };
 

@@ -117,6 +117,20 @@ std::vector<PlotData> parse_run_csv(std::string_view text, const std::string& fi
         index[c] = found;
     }
 
+    // The drag area, for the opening figure: optional (a CSV may leave it
+    // out), in paraload's unit when one is given.
+    std::size_t drag_area = 0;
+    for (std::size_t h = 1; h < header.size(); ++h)
+        if (names[h] == "CAAP") drag_area = h;
+    for (const PrintColumn& printed : kPrintColumnTable) {
+        if (drag_area == 0 || std::string_view(printed.name) != "CAAP") continue;
+        const std::string expected = csv_column_heading(printed);
+        if (!units[drag_area].empty() && std::string(strip(header[drag_area])) != expected)
+            refuse(1, "CAAP",
+                   "expected the column in the unit paraload writes, \"" + expected +
+                       "\", found \"" + std::string(strip(header[drag_area])) + "\"");
+    }
+
     std::vector<PlotData> runs;
     std::map<int, std::size_t> by_run;
     for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -157,6 +171,11 @@ std::vector<PlotData> parse_run_csv(std::string_view text, const std::string& fi
             double v = 0;
             parse_double(fields[index[c]], v);
             (d.*columns[c].values).push_back(v);
+        }
+        if (drag_area > 0) {
+            double v = 0;
+            parse_double(fields[drag_area], v);
+            d.CAAP.push_back(v);
         }
     }
     if (runs.empty()) refuse(0, "", "no rows after the header: nothing to plot");

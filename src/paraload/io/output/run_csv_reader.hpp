@@ -3,7 +3,9 @@
 //
 // The first line must be a header whose first field is RUN and which names
 // at least the plotted columns (T, Z, DYPR, V, TENS, THEDEG, THEDDE, GAMDEG,
-// ALPDEG). A heading is NAME [UNIT], as paraload writes it (`TENS [N]`), or
+// ALPDEG); a CAAP column (the decelerator's drag area, which paraload's
+// CSV always has) is read too, for the opening figure (plots.hpp: drag area
+// and tension against time). A heading is NAME [UNIT], as paraload writes it (`TENS [N]`), or
 // the bare NAME of the header written before units were added (`TENS`); a
 // plotted column given in a unit other than paraload's is refused. Every other
 // line must have as many fields as the header, an
