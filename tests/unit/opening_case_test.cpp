@@ -140,6 +140,24 @@ TEST(OpeningCase, BadInputsAreRefusedWithLineAndKey) {
          "no value (the key is required)"},
         {"pitch_inertia = \"418000 slug*ft^2\"", "",
          "r.toml:line 54: decelerator.opening.pitch_inertia: expected a moment of inertia"},
+        // The rows of the schema's opening tables give the keys and the flags' forms.
+        {"include_enclosed_air = true", "include_enclosed_air = \"yes\"",
+         "r.toml:line 62: decelerator.opening.include_enclosed_air: expected true or false, "
+         "found the string \"yes\""},
+        {"depth_ratio = 1", "depth_ratio = 1\nmass_ratio = 2",
+         "r.toml:line 61: decelerator.opening.mass_ratio: expected a key of decelerator.opening "
+         "(nominal_diameter, initial_drag_area, pitch_inertia, projected_diameter_ratio, "
+         "depth_ratio, apparent_mass_coefficient, include_enclosed_air, stages)"},
+        {"fill_constant = 12.77", "fill_constant = 12.77\nskipped = 1",
+         "r.toml:line 81: decelerator.opening.stages[3].skipped: expected true or false, found "
+         "the integer 1"},
+        {"growth_exponent = 1\noverinflation = 1\n\n[decelerator.aero]",
+         "growth_exponent = 30\noverinflation = 1\n\n[decelerator.aero]",
+         "r.toml:line 81: decelerator.opening.stages[3].growth_exponent: expected a number > 0, "
+         "<= 20 , found 30"},
+        {"disreef = { time_from_line_stretch = \"10 s\" }",
+         "disreef = [{ time_from_line_stretch = \"10 s\" }, 3]",
+         "r.toml:line 69: decelerator.opening.stages[1].disreef[2]: expected a trigger"},
     };
     for (const Bad& b : cases) {
         const std::string message = refusal(replaced(example(), b.from, b.to));
