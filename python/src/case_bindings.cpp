@@ -149,6 +149,9 @@ py::list schema_rows() {
         d["required"] = r.required();
         d["range"] = range_text(r);
         d["doc"] = std::string(r.doc);
+        // A row of the opening's tables: its path has a placeholder
+        // (`stages[k]`); a case's input names the entry from 1.
+        d["table"] = r.table ? py::object(py::str(std::string(r.table->path))) : py::none();
         rows.append(d);
     }
     return rows;
@@ -197,10 +200,13 @@ void bind_case(py::module_& m) {
             "paths",
             [] {
                 std::vector<std::string> p;
-                for (const InputRow& r : input_schema()) p.emplace_back(r.path);
+                for (const InputRow& r : input_schema())
+                    if (r.table == nullptr) p.emplace_back(r.path);
                 return p;
             },
-            "Every input's path, in the order of a case file.")
+            "The path of every input that every case has, in the order of a case file (the "
+            "opening's, in [decelerator.opening] and its stages, are in schema() with their "
+            "table: decelerator.opening.stages[2].fill_constant, stages from 1).")
         .def_property(
             "equations",
             [](const PyCase& c) { return std::string(equation_set_name(c.run.options.equations)); },

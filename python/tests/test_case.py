@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import paraload
-from conftest import SAMPLE_DECK, SAMPLE_TOML
+from conftest import SAMPLE_DECK, SAMPLE_TOML, SOURCE
 
 
 def test_deck_and_case_file_read_the_same_inputs():
@@ -131,7 +131,7 @@ def test_copy_is_independent():
 
 def test_schema_rows():
     rows = paraload.schema()
-    paths = [r["path"] for r in rows]
+    paths = [r["path"] for r in rows if r["table"] is None]
     assert paths == paraload.Case.paths()
     mass = next(r for r in rows if r["path"] == "decelerator.mass")
     assert mass["unit"] == "kg" and mass["kind"] == "real" and mass["fortran"]
@@ -154,3 +154,21 @@ def test_help_has_docstrings():
     for f in (paraload.load, paraload.run, paraload.schema, paraload.Case.to_toml,
               paraload.Case.scale, paraload.Result.plot):
         assert f.__doc__ and len(f.__doc__) > 20, f
+
+
+def test_opening_inputs_by_stage_path():
+    reefed = str(SOURCE / "examples" / "reefed_main.toml")
+    case = paraload.load(reefed)
+    path = "decelerator.opening.stages[2].fill_constant"
+    assert case[path] == 22.49
+    case[path] = 20.0
+    case["decelerator.opening.stages[1].drag_area"] = "2100 ft^2"
+    assert case["decelerator.opening.stages[2].fill_constant_to"] == "steady"
+    back = paraload.Case.from_toml(case.to_toml())
+    assert back[path] == 20.0
+    assert back["decelerator.opening.stages[1].drag_area"] == pytest.approx(2100 * 0.09290304)
+    with pytest.raises(Exception, match="from 1 to 3"):
+        case["decelerator.opening.stages[4].fill_constant"] = 1.0
+    rows = {r["path"]: r for r in paraload.schema()}
+    assert rows["decelerator.opening.stages[k].fill_constant"]["table"] == \
+        "decelerator.opening.stages"
