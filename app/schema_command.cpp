@@ -54,6 +54,12 @@ nlohmann::json row_json(const InputRow& r) {
         j["range_reason"] = r.range_reason;
     }
     if (!r.abscissa.empty()) j["abscissa"] = r.abscissa;
+    // A row of the opening's tables: a case names its entry by number
+    // (decelerator.opening.stages[2].fill_constant, from 1).
+    if (r.table != nullptr) {
+        j["table"] = r.table->path;
+        j["repeated"] = r.table->repeated;
+    }
     j["doc"] = r.doc;
     return j;
 }

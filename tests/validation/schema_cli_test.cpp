@@ -69,6 +69,18 @@ TEST(SchemaCommand, JsonIsOneObjectPerRow) {
             EXPECT_EQ(j[i]["range_reason"], std::string(r.range_reason));
         }
     }
+    // The opening's rows carry their table; a stage's, a repeated one.
+    for (const auto& row : j) {
+        const std::string path = row["path"];
+        if (!path.starts_with("decelerator.opening.")) {
+            EXPECT_FALSE(row.contains("table")) << path;
+            continue;
+        }
+        EXPECT_EQ(row["deck"], "not in a deck") << path;
+        const bool stage = path.starts_with("decelerator.opening.stages[k].");
+        EXPECT_EQ(row["table"], stage ? "decelerator.opening.stages" : "decelerator.opening");
+        EXPECT_EQ(row["repeated"], stage) << path;
+    }
     const auto& mp = j[17];
     EXPECT_EQ(mp["path"], "decelerator.mass");
     EXPECT_EQ(mp["deck"], "run card 6, field 2");
