@@ -91,6 +91,13 @@ struct OpeningModel {
     double depth_ratio = 1;
     double apparent_mass_coefficient = 1;
     bool include_enclosed_air = true;
+    double skirt_offset = 0;  // pitch axis to the skirt plane, toward the crown [m]
+    // Add -dm_a/dt V_air to the decelerator's forces (the air's mass from the shape).
+    bool momentum_force = false;
+    // The case also gives [decelerator.inflation]: its added mass and pitch
+    // inertia columns (against time) then stand for the shape's air mass and
+    // the decelerator's inertia; the stages still give the drag area.
+    bool air_mass_from_table = false;
     std::vector<OpeningStage> stages;  // the last is full open
 };
 

@@ -140,11 +140,57 @@ TEST(OpeningCase, BadInputsAreRefusedWithLineAndKey) {
          "no value (the key is required)"},
         {"pitch_inertia = \"418000 slug*ft^2\"", "",
          "r.toml:line 54: decelerator.opening.pitch_inertia: expected a moment of inertia"},
+        {"include_enclosed_air = true", "include_enclosed_air = true\nmomentum_force = \"on\"",
+         "r.toml:line 63: decelerator.opening.momentum_force: expected true or false, found"},
+        {"include_enclosed_air = true", "include_enclosed_air = true\nskirt_offset = \"2 s\"",
+         "r.toml:line 63: decelerator.opening.skirt_offset: expected a length"},
+        {"include_enclosed_air = true", "include_enclosed_air = true\nskirt_offset = \"2 km\"",
+         "r.toml:line 63: decelerator.opening.skirt_offset: expected a length in m, ft, in, km or "
+         "mm (such as \"50 ft\") in [-1000, 1000] m, found 2000 m"},
     };
     for (const Bad& b : cases) {
         const std::string message = refusal(replaced(example(), b.from, b.to));
         EXPECT_NE(message.find(b.message), std::string::npos) << b.to << "\n  got: " << message;
     }
+}
+
+// The air's keys: the momentum force and the skirt offset reach the shape;
+// with [decelerator.inflation] also given, its added mass stands for the
+// shape's, and the force (which needs the shape's rate) is refused.
+TEST(OpeningCase, AirKeysReachTheShape) {
+    const std::string text = replaced(example(), "include_enclosed_air = true",
+                                      "include_enclosed_air = true\nmomentum_force = true\n"
+                                      "skirt_offset = \"10 ft\"");
+    const CaseFile f = parse_case_toml(text, "air.toml");
+    const OpeningModel& o = *f.runs.front().input.decelerator.opening;
+    EXPECT_TRUE(o.momentum_force);
+    EXPECT_DOUBLE_EQ(o.skirt_offset, 3.048);
+    EXPECT_FALSE(o.air_mass_from_table);
+    const Model m = build_model(f.runs.front().input, f.runs.front().options);
+    EXPECT_TRUE(m.opening_shape.include_momentum_force);
+    EXPECT_DOUBLE_EQ(m.opening_shape.skirt_offset, 3.048);
+    // The example: off, at the skirt.
+    const Model plain = [] {
+        const CaseFile e = parse_case_toml(example(), "e.toml");
+        return build_model(e.runs.front().input, e.runs.front().options);
+    }();
+    EXPECT_FALSE(plain.opening_shape.include_momentum_force);
+    EXPECT_EQ(plain.opening_shape.skirt_offset, 0.);
+
+    const std::string table =
+        "[decelerator.inflation]\ntime = [0, 10]\narea = [1, 1]\nadded_mass = [10, 20]\n"
+        "pitch_inertia = [5e5, 5e5]\n\n[decelerator.aero]";
+    const std::string tabled = replaced(example(), "[decelerator.aero]", table);
+    EXPECT_TRUE(parse_case_toml(tabled, "t.toml")
+                    .runs.front()
+                    .input.decelerator.opening->air_mass_from_table);
+    const std::string message =
+        refusal(replaced(tabled, "include_enclosed_air = true",
+                         "include_enclosed_air = true\nmomentum_force = true"));
+    EXPECT_NE(message.find("r.toml:line 63: decelerator.opening.momentum_force: expected false "
+                           "when [decelerator.inflation] gives the added mass"),
+              std::string::npos)
+        << message;
 }
 
 }  // namespace

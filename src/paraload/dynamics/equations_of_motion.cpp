@@ -30,6 +30,8 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
     const Case& c = m.input;
     const bool listing_angles = o.legacy_constants;
     out.out_of_range = 0;
+    out.decel_air_momentum_force = {0., 0., 0.};
+    out.decel_air_mass_rate = 0;
 
     // 1) gravity at Z; the decelerator's weight at ZP or the listing's GR
     out.gravity = o.uniform_gravity ? kSeaLevelGravity : gravity_at(s.forebody.z);
@@ -86,7 +88,22 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
             opening_inflation(*m.opening, m.opening_shape, *call.opening, t, decel_density,
                               c.decelerator.opening->pitch_inertia, ca0);
         out.inflation = o.state;
+        if (c.decelerator.opening->air_mass_from_table) {
+            // The case's table gives the added mass and inertia against time.
+            const InflationState table = inflation_at(c.decelerator.inflation, t);
+            out.inflation.added_mass = table.added_mass;
+            out.inflation.pitch_inertia = table.pitch_inertia;
+            if (table.out_of_range) out.out_of_range |= kInflationTime;
+        }
         out.decel_drag_area_at_zero_incidence = o.drag_area;
+        if (!c.decelerator.opening->air_mass_from_table) out.decel_air_mass_rate = o.air_mass_rate;
+        if (o.momentum_force) {
+            // The air brought up to the decelerator's speed relative to the
+            // air: d(m_a V)/dt's part -dm_a/dt (V - V_gust); 0 once steady.
+            const PlaneForce f = air_momentum_force(
+                o.air_mass_rate, s.decelerator.x_rate - out.gust, s.decelerator.z_rate);
+            out.decel_air_momentum_force = {f.x, f.z, 0.};
+        }
         out.opening_phase = static_cast<int>(call.opening->phase);
         out.opening_stage = call.opening->stage;
         out.opening_stage_start =
@@ -134,6 +151,11 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
     d.x = -(pull * r.A / r.LT - out.decel_forces.x) / mp;
     d.z = -(pull * r.B / r.LT - out.decel_forces.z) / mp -
           out.decel_gravity * ((mp - out.inflation.added_mass) / mp);
+    if (out.decel_air_momentum_force.x != 0. || out.decel_air_momentum_force.z != 0.) {
+        // Separate terms, so that without the force the sums are the 1973 ones.
+        d.x += out.decel_air_momentum_force.x / mp;
+        d.z += out.decel_air_momentum_force.z / mp;
+    }
     d.pitch =
         -(pull * arms.decelerator / r.LT - out.decel_forces.pitch) / out.inflation.pitch_inertia;
 }

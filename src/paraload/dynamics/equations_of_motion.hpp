@@ -50,6 +50,10 @@ struct Evaluation {
     int opening_phase = -1;  // OpeningPhase as an int
     int opening_stage = -1;
     double opening_stage_start = 0;  // [s], when that stage started
+    // -dm_a/dt (V - V_gust) on the decelerator [N] (x, z; pitch unused):
+    // decelerator.opening.momentum_force, else 0.
+    BodyForces decel_air_momentum_force{};
+    double decel_air_mass_rate = 0;  // dm_a/dt of the opening's shape [kg/s]; 0 under tables
     double decel_mass = 0;           // MP with added mass
     TetherSolution tether{};
     Attitudes attitudes{};

@@ -73,7 +73,8 @@ CanopyShape opening_canopy_shape(const OpeningModel& in) {
     shape.depth_ratio = in.depth_ratio;
     shape.apparent_mass_coefficient = in.apparent_mass_coefficient;
     shape.include_enclosed_air = in.include_enclosed_air;
-    shape.include_momentum_force = false;
+    shape.skirt_offset = in.skirt_offset;
+    shape.include_momentum_force = in.momentum_force;
     return shape;
 }
 
@@ -82,6 +83,12 @@ std::vector<std::string> check_opening_input(const OpeningModel& in) {
     for (const std::string& m : check_canopy_inflation(opening_sequence(in).canopy))
         out.push_back(from_one(m));
     for (const std::string& m : check_canopy_shape(opening_canopy_shape(in))) out.push_back(m);
+    // The force's rate is the shape's, from the stage law; a table's added
+    // mass has only the slopes between its points.
+    if (in.momentum_force && in.air_mass_from_table)
+        out.push_back(
+            "momentum_force: false when [decelerator.inflation] gives the added mass (the "
+            "force needs the air mass from the canopy's shape)");
     return out;
 }
 

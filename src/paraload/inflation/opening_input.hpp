@@ -16,7 +16,8 @@ namespace paraload {
 // no extraction time, no release.
 OpeningSequence opening_sequence(const OpeningModel& input);
 
-// The momentum force is not wired into the model yet: always off.
+// The canopy's air from the case's shape ratios, with the momentum force
+// when the case asks for it.
 CanopyShape opening_canopy_shape(const OpeningModel& input);
 
 // Problems with the inputs, each naming its field relative to

@@ -194,7 +194,7 @@ class RunReader {
         const bool staged = given("decelerator.opening");
         const bool table_given = given("decelerator.inflation");
         read_decelerator_tables(c.decelerator, !staged || table_given);
-        read_opening(c.decelerator);
+        read_opening(c.decelerator, table_given);
         read_scalars(c, "decelerator.deck_only.");
         read_scalars(c, "riser.");
         read_spring_constant(c.riser);
@@ -885,7 +885,9 @@ class RunReader {
             "expected " + expected + ", found the unknown key \"" + clip(k.str()) + "\"");
     }
 
-    void read_opening(Decelerator& d) {
+    // `table_given`: [decelerator.inflation] is in the case too; its added
+    // mass and pitch inertia then stand for the shape's (docs/inflation.md §6).
+    void read_opening(Decelerator& d, bool table_given) {
         const Lookup l = find("decelerator.opening");
         if (l.node == nullptr) return;
         const std::string at = l.display;
@@ -896,10 +898,10 @@ class RunReader {
                     describe(*l.node));
             return;
         }
-        opening_table_keys(
-            *t, at,
-            {"nominal_diameter", "initial_drag_area", "pitch_inertia", "projected_diameter_ratio",
-             "depth_ratio", "apparent_mass_coefficient", "include_enclosed_air", "stages"});
+        opening_table_keys(*t, at,
+                           {"nominal_diameter", "initial_drag_area", "pitch_inertia",
+                            "projected_diameter_ratio", "depth_ratio", "apparent_mass_coefficient",
+                            "include_enclosed_air", "skirt_offset", "momentum_force", "stages"});
         OpeningModel o;
         const int line = l.line;
         auto value = [&](const toml::table& tab, const char* key, const std::string& where,
@@ -927,6 +929,19 @@ class RunReader {
                                             Dimension::dimensionless, 0, 10, false, 1., line, ok);
         if (const auto f = opening_flag(*t, "include_enclosed_air", at))
             o.include_enclosed_air = *f;
+        o.skirt_offset =
+            value(*t, "skirt_offset", at, Dimension::length, -1000, 1000, false, 0., line, ok);
+        o.air_mass_from_table = table_given;
+        if (const auto f = opening_flag(*t, "momentum_force", at)) {
+            o.momentum_force = *f;
+            if (*f && table_given) {
+                add(line_of(*t->get("momentum_force")), at + ".momentum_force",
+                    "expected false when [decelerator.inflation] gives the added mass (the "
+                    "momentum force needs the air mass from the canopy's shape: leave the table "
+                    "out), found true");
+                ok = false;
+            }
+        }
         const toml::node* stages = t->get("stages");
         const auto* array = stages ? stages->as_array() : nullptr;
         if (array == nullptr || array->empty()) {
