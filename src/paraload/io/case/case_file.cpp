@@ -194,7 +194,7 @@ class RunReader {
         const bool staged = given("decelerator.opening");
         const bool table_given = given("decelerator.inflation");
         read_decelerator_tables(c.decelerator, !staged || table_given);
-        read_opening(c);
+        read_opening(c, table_given);
         read_scalars(c, "decelerator.deck_only.");
         read_scalars(c, "riser.");
         read_spring_constant(c.riser);
@@ -934,7 +934,7 @@ class RunReader {
 
     // [decelerator.opening] and its stages, row by row of the schema's
     // opening tables; the relations between them at the stages' lines.
-    void read_opening(Case& c) {
+    void read_opening(Case& c, bool table_given) {
         const Lookup l = find(opening_table().path);
         if (l.node == nullptr) return;
         const std::string at = l.display;
@@ -947,6 +947,8 @@ class RunReader {
         }
         opening_table_keys(*t, at, table_keys(opening_table()));
         c.decelerator.opening.emplace();
+        // Given, the table's added mass and inertia win over the shape's.
+        c.decelerator.opening->air_mass_from_table = table_given;
         const int line = l.line;
         bool ok = true;
         for (const InputRow* r : rows_of(opening_table()))
@@ -979,14 +981,14 @@ class RunReader {
             for (const InputRow* r : rows_of(opening_stage_table()))
                 ok = opening_input(*st, where, line_of(e), *r, c, i) && ok;
         }
-        if (!ok || !opening_relations(*c.decelerator.opening, at, line, stage_lines))
+        if (!ok || !opening_relations(*c.decelerator.opening, *t, at, line, stage_lines))
             c.decelerator.opening.reset();
     }
 
     // The relations between the opening's inputs, at the stages' lines, then
     // anything else the component refuses; true when none fails.
-    bool opening_relations(const OpeningModel& o, const std::string& at, int line,
-                           const std::vector<int>& stage_lines) {
+    bool opening_relations(const OpeningModel& o, const toml::table& t, const std::string& at,
+                           int line, const std::vector<int>& stage_lines) {
         bool related = true;
         double previous = o.initial_drag_area;
         std::string previous_name = "initial_drag_area";
@@ -1020,7 +1022,10 @@ class RunReader {
         if (!related) return false;
         for (const OpeningProblem& p : check_opening_input(o)) {
             related = false;
-            add(line, at + "." + p.field, "expected " + p.message + ", found otherwise");
+            // At the key's line when the field is a key of the table.
+            const toml::node* key = t.get(p.field);
+            add(key ? line_of(*key) : line, at + "." + p.field,
+                "expected " + p.message + ", found otherwise");
         }
         return related;
     }
