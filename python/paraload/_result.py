@@ -10,10 +10,14 @@ class Result:
                  ``peak_tension_N``, ``end_reason``, ``events``, ...)
     ``events``   the discontinuities met, in time order (dicts: ``time_s``,
                  ``kind``, ``description``, ``located``)
-    ``series``   a dict of NumPy arrays in SI (radians for angles), keyed by
-                 the columns' FORTRAN names (``T``, ``Z``, ``TENS``, ``THE``,
-                 ...); empty for ``record="summary"``
-    ``units``    the unit of each series column
+    ``series``   a dict of NumPy arrays, one per column of ``paraload run
+                 --csv`` (all but RUN), keyed by its name without the unit
+                 (``T``, ``Z``, ``TENS``, ``GAMDEG``, ``THEDDE``, ...), in the
+                 CSV's order and with its values: SI, but degrees where the
+                 FORTRAN name says so (``...DEG``, ``...DE``, ``...DDD``) and
+                 load factors (``NA``, ...) in g; empty for ``record="summary"``
+    ``units``    each series column's unit, as the CSV's header has it
+                 (``"N"``, ``"deg/s"``, ``"m/s^2"``; ``""`` for a bare number)
     """
 
     def __init__(self, raw):

@@ -1,9 +1,10 @@
 // paraload._run: plans a case's run (run/plan.hpp, the command line's
 // precedence), runs it with the recorders asked for and hands back the
-// summary JSON, the SI series, the listing and any numerical failure
-// (python/paraload/_result.py makes the Result). The GIL is released from
-// the plan to the end of the run, so Python threads run cases in parallel:
-// nothing in there touches a Python object.
+// summary JSON, the series (the CSV's columns, run/time_series_recorder.hpp),
+// the listing and any numerical failure (python/paraload/_result.py makes
+// the Result). The GIL is released from the plan to the end of the run, so
+// Python threads run cases in parallel: nothing in there touches a Python
+// object.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -17,6 +18,7 @@
 
 #include "bindings.hpp"
 #include "paraload/dynamics/model.hpp"
+#include "paraload/io/output/csv_writer.hpp"
 #include "paraload/io/output/listing_writer.hpp"
 #include "paraload/io/output/summary_json.hpp"
 #include "paraload/run/plan.hpp"
@@ -72,8 +74,8 @@ RunOut run_released(const PyCase& c, const RunArgs& a) {
     outputs.recorders.push_back(&summary);
     outputs.recorders.push_back(&out.last);
     if (a.record == "print") out.series.emplace(TimeSeriesRecorder::every_row(model));
-    if (a.record == "every_step") out.series.emplace(TimeSeriesRecorder::every_step());
-    if (a.record == "times") out.series.emplace(TimeSeriesRecorder::at_times(a.times));
+    if (a.record == "every_step") out.series.emplace(TimeSeriesRecorder::every_step(model));
+    if (a.record == "times") out.series.emplace(TimeSeriesRecorder::at_times(model, a.times));
     if (out.series) outputs.recorders.push_back(&*out.series);
     if (a.listing) outputs.recorders.push_back(&pages.emplace(model, listing));
     const int run_number = c.run.input.origin.run_number;
@@ -110,12 +112,15 @@ py::dict to_python(const RunOut& r, bool listing) {
     py::dict d;
     d["summary_json"] = r.summary_json;
     py::dict series, units;
+    // The CSV's columns, names and units as its header has them; only for
+    // a run that recorded a series (record="summary" builds none).
     if (r.series) {
-        for (const SeriesColumn& col : kSeriesColumnTable) {
-            const std::vector<double>& v = r.series->column(col.quantity);
-            series[py::str(std::string(col.name))] =
-                py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
-            units[py::str(std::string(col.name))] = std::string(col.unit);
+        for (std::size_t i = 0; i < kSeriesColumns; ++i) {
+            const PrintColumn& col = kPrintColumnTable[i];
+            const std::vector<double>& v = r.series->column(i);
+            const py::str name(col.name.data(), col.name.size());
+            series[name] = py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+            units[name] = csv_column_unit(col);
         }
     }
     d["series"] = series;

@@ -10,6 +10,7 @@ SOURCE = pathlib.Path(os.environ.get("PARALOAD_SOURCE",
 SAMPLE_DECK = str(SOURCE / "examples" / "sample.deck")
 SAMPLE_TOML = str(SOURCE / "examples" / "sample.toml")
 SAMPLE_MANUAL = str(SOURCE / "examples" / "sample_manual.toml")
+REEFED_MAIN = str(SOURCE / "examples" / "reefed_main.toml")
 
 
 @pytest.fixture

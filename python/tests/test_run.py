@@ -1,6 +1,7 @@
 """Runs: the summary against the command's, inputs that change results,
 series, listing, failures, and threads."""
 
+import csv
 import json
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
@@ -9,7 +10,8 @@ import numpy as np
 import pytest
 
 import paraload
-from conftest import SAMPLE_DECK, SAMPLE_MANUAL, SAMPLE_TOML, assert_runs_without_the_gil
+from conftest import (REEFED_MAIN, SAMPLE_DECK, SAMPLE_MANUAL, SAMPLE_TOML,
+                      assert_runs_without_the_gil)
 
 
 def without_wall_time(run):
@@ -64,23 +66,45 @@ def test_overrides_reach_the_run():
         paraload.run(case, record="all")
 
 
-def test_print_series_match_the_summary_and_the_csv(command, tmp_path):
-    csv = tmp_path / "run.csv"
-    subprocess.run([command, "run", SAMPLE_DECK, "--csv", str(csv), "--quiet"], check=True)
-    import pandas
-    table = pandas.read_csv(csv)
-    table.columns = [c.split(" [")[0] for c in table.columns]  # "TENS [N]" -> "TENS"
-    result = paraload.run(paraload.load(SAMPLE_DECK), record="print")
+def read_csv(path):
+    """The CSV's columns as {name: (unit, values)}, each value the double its
+    text reads back to (the CSV writes the shortest text that does)."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    columns = {}
+    for i, heading in enumerate(rows[0]):
+        name, _, unit = heading.partition(" [")  # "TENS [N]", "AM"
+        columns[name] = (unit.rstrip("]"), np.array([float(r[i]) for r in rows[1:]]))
+    return columns
+
+
+@pytest.mark.parametrize("path", [SAMPLE_DECK, REEFED_MAIN])
+def test_print_series_are_the_csvs_columns(command, tmp_path, path):
+    out = tmp_path / "run.csv"
+    subprocess.run([command, "run", path, "--csv", str(out), "--quiet"], check=True)
+    table = read_csv(out)
+    result = paraload.run(paraload.load(path), record="print")
     s = result.series
-    assert set(result.units) == set(s) and result.units["TENS"] == "N"
-    assert len(s["T"]) == len(table)
-    np.testing.assert_allclose(s["T"], table["T"], rtol=1e-12)
-    np.testing.assert_allclose(s["TENS"], table["TENS"], rtol=1e-9)
-    # Radians here; the CSV's degrees under the 1973 equations use the
-    # listing's 57.2958 deg/rad.
-    np.testing.assert_allclose(s["THE"] * 57.2958, table["THEDEG"], rtol=1e-9, atol=1e-9)
+    # Every column but RUN (the run number: summary["run"]), in the CSV's order.
+    assert table.pop("RUN")[1].tolist() == [result.summary["run"]] * len(s["T"])
+    assert list(s) == list(table) and list(result.units) == list(table)
+    assert "GAMDEG" in s and "THE" not in s
+    for name, (unit, values) in table.items():
+        assert result.units[name] == unit, name
+        # Number for number: the CSV's text reads back to these doubles.
+        np.testing.assert_array_equal(s[name], values, err_msg=name)
     frame = result.to_pandas()
-    assert list(frame.columns) == list(s) and len(frame) == len(table)
+    assert list(frame.columns) == list(s) and len(frame) == len(s["T"])
+
+
+def test_series_units_say_degrees_lengths_and_forces():
+    result = paraload.run(paraload.load(SAMPLE_DECK), record="print")
+    u = result.units
+    assert (u["GAMDEG"], u["THEDEG"], u["THEDDE"], u["THEDDD"]) == \
+        ("deg", "deg", "deg/s", "deg/s^2")
+    assert (u["Z"], u["LT"], u["XDD"]) == ("m", "m", "m/s^2")
+    assert (u["TENS"], u["DAMP"], u["QX"]) == ("N", "N", "N")
+    assert u["AM"] == "" and u["NA"] == "g"
 
 
 def test_every_step_series_holds_the_peak():

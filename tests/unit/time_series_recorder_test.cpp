@@ -1,8 +1,8 @@
-// The SI time series (run/time_series_recorder.hpp): its every-row series is
-// the CSV's rows in SI (radians for degrees, the other columns the same
-// bits); its every-step series has one entry per accepted state, in time
-// order, and its peak tension is within the summary's located peak; at
-// chosen times it records the first accepted state at or after each.
+// The time series (run/time_series_recorder.hpp): its every-row series is
+// the CSV's rows, every column the same bits; its every-step series has one
+// entry per accepted state, in time order, and its peak tension is within
+// the summary's located peak; at chosen times it records the first accepted
+// state at or after each.
 #include "paraload/run/time_series_recorder.hpp"
 
 #include <gtest/gtest.h>
@@ -65,40 +65,19 @@ std::vector<std::vector<double>> parse_csv(const std::string& text) {
     return rows;
 }
 
-std::size_t print_index(std::string_view name) {
-    for (std::size_t i = 0; i < kPrintColumnTable.size(); ++i)
-        if (kPrintColumnTable[i].name == name) return i;
-    ADD_FAILURE() << "no CSV column " << name;
-    return 0;
+TEST(TimeSeriesRecorder, ColumnsAreTheCsvsFoundByName) {
+    for (std::size_t i = 0; i < kSeriesColumns; ++i)
+        EXPECT_EQ(find_series_column(kPrintColumnTable[i].name), i) << kPrintColumnTable[i].name;
+    ASSERT_TRUE(find_series_column("GAMDEG"));  // the flight-path angle, in degrees
+    EXPECT_EQ(kPrintColumnTable[*find_series_column("GAMDEG")].unit, "deg");
+    EXPECT_EQ(find_series_column("THE"), std::nullopt);  // radians: not a CSV column
+    const Model m = sample_model(ModelOptions::listing_1973());
+    const TimeSeriesRecorder r = TimeSeriesRecorder::every_step(m);
+    EXPECT_THROW((void)r.column("THE"), std::out_of_range);
+    EXPECT_THROW((void)r.column("TENS [N]"), std::out_of_range);
 }
 
-bool in_radians(std::string_view unit) {
-    return unit == "rad" || unit == "rad/s";
-}
-
-TEST(TimeSeriesRecorder, ColumnsAreNamedOnceAndMatchACsvColumn) {
-    for (std::size_t i = 0; i < kSeriesColumns; ++i) {
-        const SeriesColumn& c = kSeriesColumnTable[i];
-        SCOPED_TRACE(std::string(c.name));
-        EXPECT_EQ(static_cast<std::size_t>(c.quantity), i);
-        EXPECT_EQ(find_series_column(c.name), &c);
-        const PrintColumn& p = kPrintColumnTable[print_index(c.print_column)];
-        // Same name and unit as the CSV's column, except where the CSV
-        // prints degrees.
-        if (in_radians(c.unit)) {
-            EXPECT_EQ(p.unit, c.unit == "rad" ? "deg" : "deg/s");
-            EXPECT_NE(c.name, p.name);
-        } else {
-            EXPECT_EQ(c.name, p.name);
-            EXPECT_EQ(c.unit, p.unit);
-        }
-    }
-    EXPECT_EQ(find_series_column("THEDEG"), nullptr);
-    const TimeSeriesRecorder r = TimeSeriesRecorder::every_step();
-    EXPECT_THROW((void)r.column("THEDEG"), std::out_of_range);
-}
-
-TEST(TimeSeriesRecorder, EveryRowIsTheCsvInSi) {
+TEST(TimeSeriesRecorder, EveryRowIsTheCsv) {
     for (const Variant& v : setups()) {
         SCOPED_TRACE(v.name);
         const Model m = sample_model(v.options);
@@ -113,26 +92,18 @@ TEST(TimeSeriesRecorder, EveryRowIsTheCsvInSi) {
         ASSERT_GT(rows.size(), 10u);
         ASSERT_EQ(series.size(), rows.size());
         // Reserved from the print schedule: room for the rows, not for the steps.
-        const std::size_t room = series.column(SeriesQuantity::time).capacity();
+        const std::size_t room = series.column("T").capacity();
         EXPECT_GE(room, series.size());
         EXPECT_LE(room, series.size() + 8);
         EXPECT_LE(static_cast<int>(series.size()), r.rows);
-        const double deg = m.k.degrees_per_radian;
-        for (const SeriesColumn& c : kSeriesColumnTable) {
-            SCOPED_TRACE(std::string(c.name));
-            const std::size_t p = print_index(c.print_column);
-            const std::vector<double>& x = series.column(c.quantity);
+        for (std::size_t p = 0; p < kSeriesColumns; ++p) {
+            SCOPED_TRACE(std::string(kPrintColumnTable[p].name));
+            const std::vector<double>& x = series.column(p);
             ASSERT_EQ(x.size(), rows.size());
             for (std::size_t i = 0; i < rows.size(); ++i) {
                 const double csv = rows[i][p];
                 if (std::isnan(csv)) {
                     EXPECT_TRUE(std::isnan(x[i])) << "row " << i;
-                } else if (in_radians(c.unit)) {
-                    // One rounding in the CSV's x * deg, one in the division.
-                    const double back = csv / deg;
-                    EXPECT_NEAR(x[i], back,
-                                4 * std::numeric_limits<double>::epsilon() * std::abs(back))
-                        << "row " << i;
                 } else {
                     // The same bits (the CSV's text reads back to its double).
                     EXPECT_EQ(std::bit_cast<std::uint64_t>(x[i]), std::bit_cast<std::uint64_t>(csv))
@@ -153,7 +124,7 @@ TEST(TimeSeriesRecorder, EveryStepHasEachAcceptedStateInTimeOrder) {
             ++accepted;
             if (std::abs(e.tether.tension) > peak_seen) peak_seen = std::abs(e.tether.tension);
         }};
-        TimeSeriesRecorder series = TimeSeriesRecorder::every_step();
+        TimeSeriesRecorder series = TimeSeriesRecorder::every_step(m);
         SummaryRecorder summary(m);
         RunOutputs outputs;
         outputs.observer = &count;
@@ -163,12 +134,12 @@ TEST(TimeSeriesRecorder, EveryStepHasEachAcceptedStateInTimeOrder) {
         ASSERT_GT(accepted, 100);
         EXPECT_EQ(static_cast<long>(series.size()), accepted);
         EXPECT_GE(static_cast<long>(series.size()), r.steps);
-        for (const SeriesColumn& c : kSeriesColumnTable)
-            EXPECT_EQ(series.column(c.quantity).size(), series.size()) << c.name;
+        for (std::size_t c = 0; c < kSeriesColumns; ++c)
+            EXPECT_EQ(series.column(c).size(), series.size()) << kPrintColumnTable[c].name;
         const std::vector<double>& t = series.column("T");
         EXPECT_TRUE(std::is_sorted(t.begin(), t.end()));
         EXPECT_EQ(t.front(), m.input.run.start_time);
-        const std::vector<double>& tension = series.column(SeriesQuantity::riser_tension);
+        const std::vector<double>& tension = series.column("TENS");
         const double peak = *std::max_element(tension.begin(), tension.end());
         EXPECT_EQ(peak, peak_seen);
         const RunSummary s = summary.finish(r, 0.);
@@ -189,8 +160,8 @@ TEST(TimeSeriesRecorder, ChosenTimesTakeTheFirstAcceptedStateAtOrAfterEach) {
         const std::vector<double> asked{
             t0 - 1,          t0, t0 + 0.1234567 * span, t0 + 0.31 * span, t0 + 0.31 * span,
             rc.end_time + 10};
-        TimeSeriesRecorder chosen = TimeSeriesRecorder::at_times(asked);
-        TimeSeriesRecorder all = TimeSeriesRecorder::every_step();
+        TimeSeriesRecorder chosen = TimeSeriesRecorder::at_times(m, asked);
+        TimeSeriesRecorder all = TimeSeriesRecorder::every_step(m);
         RunOutputs outputs;
         outputs.recorders = {&chosen, &all};
         outputs.keep_blocks = false;
@@ -198,8 +169,8 @@ TEST(TimeSeriesRecorder, ChosenTimesTakeTheFirstAcceptedStateAtOrAfterEach) {
         ASSERT_EQ(chosen.times(), asked);
         ASSERT_EQ(chosen.size(), asked.size() - 1);  // the run ends before the last
         // Reserved once for the times asked, never regrown by the steps.
-        for (const SeriesColumn& c : kSeriesColumnTable)
-            EXPECT_EQ(chosen.column(c.quantity).capacity(), asked.size()) << c.name;
+        for (std::size_t c = 0; c < kSeriesColumns; ++c)
+            EXPECT_EQ(chosen.column(c).capacity(), asked.size()) << kPrintColumnTable[c].name;
         const std::vector<double>& every_t = all.column("T");
         ASSERT_LT(every_t.back(), asked.back());
         for (std::size_t i = 0; i < chosen.size(); ++i) {
@@ -208,24 +179,26 @@ TEST(TimeSeriesRecorder, ChosenTimesTakeTheFirstAcceptedStateAtOrAfterEach) {
                 std::lower_bound(every_t.begin(), every_t.end(), asked[i]) - every_t.begin());
             ASSERT_LT(j, every_t.size());
             EXPECT_GE(chosen.column("T")[i], asked[i]);
-            for (const SeriesColumn& c : kSeriesColumnTable) {
-                const double a = chosen.column(c.quantity)[i], b = all.column(c.quantity)[j];
-                EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << c.name;
+            for (std::size_t c = 0; c < kSeriesColumns; ++c) {
+                const double a = chosen.column(c)[i], b = all.column(c)[j];
+                EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b)))
+                    << kPrintColumnTable[c].name;
             }
         }
     }
 }
 
 TEST(TimeSeriesRecorder, UnsortedOrNonFiniteTimesAreRefused) {
-    EXPECT_THROW(TimeSeriesRecorder::at_times({0., 2., 1.}), std::invalid_argument);
-    EXPECT_THROW(TimeSeriesRecorder::at_times({0., std::nan("")}), std::invalid_argument);
-    EXPECT_THROW(TimeSeriesRecorder::at_times({-HUGE_VAL}), std::invalid_argument);
+    const Model m = sample_model(ModelOptions::listing_1973());
+    EXPECT_THROW(TimeSeriesRecorder::at_times(m, {0., 2., 1.}), std::invalid_argument);
+    EXPECT_THROW(TimeSeriesRecorder::at_times(m, {0., std::nan("")}), std::invalid_argument);
+    EXPECT_THROW(TimeSeriesRecorder::at_times(m, {-HUGE_VAL}), std::invalid_argument);
     try {
-        (void)TimeSeriesRecorder::at_times({0., 2., 1.});
+        (void)TimeSeriesRecorder::at_times(m, {0., 2., 1.});
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("time 2"), std::string::npos) << e.what();
     }
-    EXPECT_EQ(TimeSeriesRecorder::at_times({}).size(), 0u);
+    EXPECT_EQ(TimeSeriesRecorder::at_times(m, {}).size(), 0u);
 }
 
 }  // namespace

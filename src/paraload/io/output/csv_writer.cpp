@@ -22,19 +22,23 @@ void append_value(std::string& line, double v) {
 
 }  // namespace
 
-std::string csv_column_heading(const PrintColumn& column) {
-    std::string heading(column.name);
-    if (column.unit.empty()) return heading;  // a bare number (Mach, a coefficient)
-    heading += " [";
+std::string csv_column_unit(const PrintColumn& column) {
+    std::string unit;
     // "m/s2" is written m/s^2: an exponent is a digit after a letter.
     for (std::size_t i = 0; i < column.unit.size(); ++i) {
         const char c = column.unit[i];
         if (c >= '0' && c <= '9' && i > 0 &&
             std::isalpha(static_cast<unsigned char>(column.unit[i - 1])))
-            heading += '^';
-        heading += c;
+            unit += '^';
+        unit += c;
     }
-    return heading + ']';
+    return unit;
+}
+
+std::string csv_column_heading(const PrintColumn& column) {
+    std::string heading(column.name);
+    if (column.unit.empty()) return heading;  // a bare number (Mach, a coefficient)
+    return heading + " [" + csv_column_unit(column) + ']';
 }
 
 bool same_row(const PrintRecord& a, const PrintRecord& b) {

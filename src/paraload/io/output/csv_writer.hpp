@@ -19,6 +19,10 @@
 
 namespace paraload {
 
+// One column's unit as its heading writes it: "m/s^2" for kPrintColumnTable's
+// "m/s2"; "" for a bare number.
+std::string csv_column_unit(const PrintColumn& column);
+
 // One column's heading: its FORTRAN name, then its unit as ` [unit]` unless
 // it is a bare number.
 std::string csv_column_heading(const PrintColumn& column);
