@@ -24,6 +24,7 @@
 #include "paraload/io/deck/deck_reader.hpp"
 #include "paraload/io/output/csv_writer.hpp"
 #include "paraload/io/output/run_csv_reader.hpp"
+#include "paraload/run/print_record.hpp"
 #include "paraload/run/run_control.hpp"
 
 namespace paraload {
@@ -196,6 +197,33 @@ const std::vector<std::string>& hostile_titles() {
         "",
     };
     return titles;
+}
+
+// The figures' one definition, which Python's Result.plot() draws from
+// too: each panel a CSV column (a key of Result.series), in its unit.
+TEST(Plots, FiguresDrawCsvColumnsLabelledInTheirUnits) {
+    std::vector<std::string> names;
+    for (const PlotFigure& f : plot_figures(false)) names.push_back(f.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"figure10", "figure10a", "tension"}));
+    const std::vector<PlotFigure> with_opening = plot_figures(true);
+    ASSERT_EQ(with_opening.size(), 4u);
+    EXPECT_EQ(with_opening.back().name, "opening");
+    for (const PlotFigure& f : with_opening) {
+        SCOPED_TRACE(f.name);
+        EXPECT_FALSE(f.panels.empty());
+        EXPECT_EQ(f.mark_peak, f.name == "tension");
+        for (const PlotPanel& p : f.panels) {
+            const auto column =
+                std::find_if(kPrintColumnTable.begin(), kPrintColumnTable.end(),
+                             [&](const PrintColumn& c) { return c.name == p.column; });
+            ASSERT_NE(column, kPrintColumnTable.end()) << p.column;
+            // "Riser tension [N]": the CSV's unit (m² for m^2) in brackets.
+            std::string unit = csv_column_unit(*column);
+            if (unit == "m^2") unit = "m²";
+            if (unit == "N/m^2") unit = "N/m²";
+            EXPECT_TRUE(p.label.ends_with(" [" + unit + "]")) << p.label << " for " << p.column;
+        }
+    }
 }
 
 TEST(Plots, PrintableTextIsUtf8WithoutControlCharacters) {

@@ -47,23 +47,10 @@ std::string trimmed(const std::string& s) {
     return s.substr(first, last - first + 1);
 }
 
-struct Panel {
-    int column;  // 1-based in the .dat file
-    std::string label;
-};
-
-struct Figure {
-    std::string stem;      // "run1_figure10"
-    std::string subtitle;  // second title line
-    std::vector<Panel> panels;
-    int height;      // PNG/SVG height in pixels
-    bool mark_peak;  // the tension figure
-};
-
-int column_of(const char* name) {
-    const auto& cols = plot_columns();
-    for (std::size_t i = 0; i < cols.size(); ++i)
-        if (std::string(cols[i].name) == name) return static_cast<int>(i) + 1;
+// The 1-based column of `name` among a data file's `columns`, or 0.
+int column_of(const std::vector<std::string>& columns, const std::string& name) {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+        if (columns[i] == name) return static_cast<int>(i) + 1;
     return 0;
 }
 
@@ -73,21 +60,29 @@ std::string label_of(const char* name) {
     return name;
 }
 
+int height_of(const PlotFigure& f, const PlotOptions& o) {
+    // The pixels the integer arithmetic before gave (1200 * 2/3 is 800).
+    return std::max(f.min_height, static_cast<int>(o.png_height * f.height_share + 1e-9));
+}
+
 // The gnuplot script of one figure: every panel is placed by hand (screen
 // margins) so the panels line up and share one time axis, labelled once.
-std::string script(const Figure& f, const PlotData& d, const std::string& dat, double t0, double t1,
+std::string script(const PlotFigure& f, const PlotData& d, const std::string& dat,
+                   const std::vector<std::string>& dat_columns, double t0, double t1,
                    const PlotOptions& o) {
+    const std::string stem = "run" + std::to_string(d.run_number) + "_" + f.name;
+    const int height = height_of(f, o);
     const std::string title = (d.title.empty() ? std::string() : d.title + "\n") + "run " +
                               std::to_string(d.run_number) + ": " + f.subtitle;
     std::string s;
     s += "# paraload: " + f.subtitle + ", run " + std::to_string(d.run_number) + ".\n";
     s += "# Data: " + dat + " (columns:";
     int i = 1;
-    for (const PlotColumn& c : plot_columns()) s += " " + std::to_string(i++) + " " + c.name;
+    for (const std::string& c : dat_columns) s += " " + std::to_string(i++) + " " + c;
     s += "; units in its header).\n";
-    s += "# Writes " + f.stem + ".svg and " + f.stem +
+    s += "# Writes " + stem + ".svg and " + stem +
          ".png. To restyle, edit this file and rerun it from its directory:\n";
-    s += "#   gnuplot " + f.stem + ".gp\n";
+    s += "#   gnuplot " + stem + ".gp\n";
     s += "set encoding utf8\n";
     s += "datafile = " + gnuplot_string(dat) + "\n";
     s += "page_title = " + gnuplot_string(title) + "\n";
@@ -121,14 +116,13 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
     const double h = (top - bottom) / n;
     s += "do for [format in \"svg png\"] {\n";
     s += "  if (format eq \"svg\") {\n";
-    s += "    set terminal svg size " + std::to_string(o.png_width) + "," +
-         std::to_string(f.height) +
+    s += "    set terminal svg size " + std::to_string(o.png_width) + "," + std::to_string(height) +
          " dynamic noenhanced font \"Helvetica,14\" background rgb \"white\"\n";
-    s += "    set output " + gnuplot_string(f.stem + ".svg") + "\n";
+    s += "    set output " + gnuplot_string(stem + ".svg") + "\n";
     s += "  } else {\n";
     s += "    set terminal pngcairo size " + std::to_string(o.png_width) + "," +
-         std::to_string(f.height) + " noenhanced font \"Helvetica,12\" background rgb \"white\"\n";
-    s += "    set output " + gnuplot_string(f.stem + ".png") + "\n";
+         std::to_string(height) + " noenhanced font \"Helvetica,12\" background rgb \"white\"\n";
+    s += "    set output " + gnuplot_string(stem + ".png") + "\n";
     s += "  }\n";
     s += "  reset\n";
     s += "  set multiplot title page_title font \",15\"\n";
@@ -139,9 +133,10 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
     s += "  # whatever the width of the tic labels.\n";
     s += "  unset ylabel\n";
     for (int p = 0; p < n; ++p) {
-        const Panel& panel = f.panels[static_cast<std::size_t>(p)];
+        const PlotPanel& panel = f.panels[static_cast<std::size_t>(p)];
+        const int column = column_of(dat_columns, panel.column);
         const double ptop = top - p * h, pbottom = top - (p + 1) * h + (p < n - 1 ? gap : 0.0);
-        const bool tension = panel.column == column_of("TENS");
+        const bool tension = panel.column == "TENS";
         s += "  # panel " + std::to_string(p + 1) + ": " + panel.label + "\n";
         s += "  set tmargin at screen " + fixed("%.4f", ptop) + "\n";
         s += "  set bmargin at screen " + fixed("%.4f", pbottom) + "\n";
@@ -162,12 +157,12 @@ std::string script(const Figure& f, const PlotData& d, const std::string& dat, d
                  std::string(right_half ? "right offset character -1.5, 0.8"
                                         : "left offset character 1.5, 0.8") +
                  " front textcolor rgb \"#c00000\"\n";
-            s += "  plot datafile using 1:" + std::to_string(panel.column) +
+            s += "  plot datafile using 1:" + std::to_string(column) +
                  " with lines linewidth 2 linecolor rgb \"#1f4e9c\", \\\n"
                  "       $peak using 1:2 with points pointtype 7 pointsize 1.6 linecolor rgb "
                  "\"#c00000\"\n";
         } else {
-            s += "  plot datafile using 1:" + std::to_string(panel.column) +
+            s += "  plot datafile using 1:" + std::to_string(column) +
                  " with lines linewidth 2 linecolor rgb \"#1f4e9c\"\n";
         }
     }
@@ -302,6 +297,38 @@ const std::vector<PlotColumn>& plot_columns() {
     return columns;
 }
 
+std::vector<PlotFigure> plot_figures(bool with_opening) {
+    std::vector<PlotFigure> figures{
+        {"figure10",
+         "altitude, dynamic pressure, velocity and riser tension (Figure 10)",
+         {{"Z", label_of("Z")},
+          {"DYPR", label_of("DYPR")},
+          {"V", label_of("V")},
+          {"TENS", label_of("TENS")}},
+         false,
+         1.0,
+         0},
+        {"figure10a",
+         "pitch attitude, pitch velocity, flight-path angle and angle of attack (Figure 10a)",
+         {{"THEDEG", label_of("THEDEG")},
+          {"THEDDE", label_of("THEDDE")},
+          {"GAMDEG", label_of("GAMDEG")},
+          {"ALPDEG", label_of("ALPDEG")}},
+         false,
+         1.0,
+         0},
+        {"tension", "riser tension", {{"TENS", label_of("TENS")}}, true, 0.5, 300},
+    };
+    if (with_opening)
+        figures.push_back({"opening",
+                           "drag area and riser tension (inflation by stages)",
+                           {{"CAAP", "Drag area [m²]"}, {"TENS", label_of("TENS")}},
+                           false,
+                           2.0 / 3.0,
+                           500});
+    return figures;
+}
+
 PlotData plot_data(const RunResult& result, const Case& c) {
     PlotData d;
     d.title = trimmed(c.titles.header);
@@ -381,56 +408,32 @@ std::vector<std::string> write_plots(const std::string& dir, const PlotData& d,
     if (!(t0 <= t1)) t0 = 0, t1 = 1;
     if (t0 == t1) t0 -= 0.5, t1 += 0.5;
 
-    const Figure figures[] = {
-        {run + "_figure10",
-         "altitude, dynamic pressure, velocity and riser tension (Figure 10)",
-         {{column_of("Z"), label_of("Z")},
-          {column_of("DYPR"), label_of("DYPR")},
-          {column_of("V"), label_of("V")},
-          {column_of("TENS"), label_of("TENS")}},
-         o.png_height,
-         false},
-        {run + "_figure10a",
-         "pitch attitude, pitch velocity, flight-path angle and angle of attack (Figure 10a)",
-         {{column_of("THEDEG"), label_of("THEDEG")},
-          {column_of("THEDDE"), label_of("THEDDE")},
-          {column_of("GAMDEG"), label_of("GAMDEG")},
-          {column_of("ALPDEG"), label_of("ALPDEG")}},
-         o.png_height,
-         false},
-        {run + "_tension",
-         "riser tension",
-         {{column_of("TENS"), label_of("TENS")}},
-         std::max(300, o.png_height / 2),
-         true},
-    };
-    std::vector<std::pair<Figure, std::string>> drawn;
-    for (const Figure& f : figures) drawn.emplace_back(f, dat_name);
-    if (!d.CAAP.empty() && d.CAAP.size() == rows) {
-        std::string opening = "# paraload plot data, run " + std::to_string(d.run_number) +
-                              ": inflation by stages\n# T CAAP TENS\n# [s] [m2] [N]\n";
+    const bool opening = !d.CAAP.empty() && d.CAAP.size() == rows;
+    std::vector<std::string> dat_columns;
+    for (const PlotColumn& c : plot_columns()) dat_columns.emplace_back(c.name);
+    const std::vector<std::string> opening_columns{"T", "CAAP", "TENS"};
+    const std::string opening_name = run + "_opening.dat";
+    if (opening) {
+        std::string text = "# paraload plot data, run " + std::to_string(d.run_number) +
+                           ": inflation by stages\n# T CAAP TENS\n# [s] [m2] [N]\n";
         for (std::size_t r = 0; r < rows; ++r)
-            opening +=
-                shortest(d.T[r]) + ' ' + shortest(d.CAAP[r]) + ' ' + shortest(d.TENS[r]) + '\n';
-        const std::string name = run + "_opening.dat";
-        write_file(root / name, opening);
-        written.push_back((root / name).string());
-        drawn.emplace_back(Figure{run + "_opening",
-                                  "drag area and riser tension (inflation by stages)",
-                                  {{2, "Drag area [m²]"}, {3, label_of("TENS")}},
-                                  std::max(500, o.png_height * 2 / 3),
-                                  false},
-                           name);
+            text += shortest(d.T[r]) + ' ' + shortest(d.CAAP[r]) + ' ' + shortest(d.TENS[r]) + '\n';
+        write_file(root / opening_name, text);
+        written.push_back((root / opening_name).string());
     }
-    for (const auto& [f, data] : drawn) {
-        const std::string gp = f.stem + ".gp";
-        write_file(root / gp, script(f, d, data, t0, t1, o));
+    for (const PlotFigure& f : plot_figures(opening)) {
+        const bool own_data = f.name == "opening";
+        const std::string& data = own_data ? opening_name : dat_name;
+        const std::string stem = run + "_" + f.name;
+        const std::string gp = stem + ".gp";
+        write_file(root / gp,
+                   script(f, d, data, own_data ? opening_columns : dat_columns, t0, t1, o));
         written.push_back((root / gp).string());
         // So that an image left by an earlier run cannot pass for this one's.
-        for (const char* ext : {".svg", ".png"}) fs::remove(root / (f.stem + ext), ec);
+        for (const char* ext : {".svg", ".png"}) fs::remove(root / (stem + ext), ec);
         run_gnuplot(o.gnuplot, root, gp);
         for (const char* ext : {".svg", ".png"}) {
-            const fs::path image = root / (f.stem + ext);
+            const fs::path image = root / (stem + ext);
             if (!fs::exists(image) || fs::file_size(image) == 0)
                 throw PlotError("gnuplot ran " + (root / gp).string() + " but did not write " +
                                 image.string());

@@ -62,6 +62,28 @@ struct PlotColumn {
 };
 const std::vector<PlotColumn>& plot_columns();
 
+// One panel of a figure: a CSV column against time, with its axis label.
+struct PlotPanel {
+    std::string column;  // the CSV column drawn ("TENS")
+    std::string label;   // its axis label with unit ("Riser tension [N]")
+};
+
+// A figure write_plots() draws (DIR/runN_<name>.svg, .png), and Python's
+// Result.plot(name) with matplotlib: one definition for both.
+struct PlotFigure {
+    std::string name;               // "figure10", "figure10a", "tension", "opening"
+    std::string subtitle;           // the title's line under the HEADER card
+    std::vector<PlotPanel> panels;  // top to bottom, sharing the time axis
+    bool mark_peak = false;         // the peak tension marked (the tension figure)
+    double height_share = 1;        // of PlotOptions::png_height ...
+    int min_height = 0;             // ... but at least this many pixels
+};
+
+// The figures of a run, in the order drawn: Figure 10, Figure 10a, the
+// tension and, for inflation by stages (decelerator.opening) only, the
+// opening (drag area CAAP and tension).
+std::vector<PlotFigure> plot_figures(bool with_opening);
+
 // Text from an input as it is drawn: valid UTF-8 (a byte that is not becomes
 // U+FFFD) with no control character but the newline (each becomes a space).
 std::string printable_text(const std::string& text);
