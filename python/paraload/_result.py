@@ -28,6 +28,7 @@ class Result:
         self.series = raw["series"]
         self.units = raw["units"]
         self._listing = raw["listing"]
+        self._opening = raw["opening"]
 
     def summary_json(self):
         """The summary JSON document, as ``paraload run --summary`` writes it."""
@@ -46,14 +47,40 @@ class Result:
         self._need_series("to_pandas()")
         return pandas.DataFrame(self.series)
 
-    def plot(self, figure=None):
-        """The users manual's Figure 10 (altitude, dynamic pressure, velocity
-        and riser tension against time) with matplotlib, the peak tension
-        marked; returns the Figure. Needs a series (``record="print"``)."""
-        from ._plot import plot_result
+    def figures(self):
+        """The names of the figures ``plot()`` draws for this run, those of
+        ``paraload run --plots`` (``runN_<name>.png``): ``"figure10"``,
+        ``"figure10a"``, ``"tension"``, and ``"opening"`` when the case has
+        ``[decelerator.opening]``."""
+        from ._plot import figure_names
+
+        return figure_names(self._opening)
+
+    def plot(self, figure="figure10"):
+        """One figure of ``paraload run --plots`` with matplotlib; returns the
+        matplotlib Figure. The same panels, quantities and axis labels as the
+        command's gnuplot figures, against time:
+
+        ``"figure10"``   altitude, dynamic pressure, velocity, riser tension
+                         (the users manual's Figure 10)
+        ``"figure10a"``  pitch attitude, pitch velocity, flight-path angle,
+                         angle of attack (Figure 10a)
+        ``"tension"``    the riser tension, its peak over every step marked
+        ``"opening"``    drag area and riser tension; only for a case with
+                         ``[decelerator.opening]`` (inflation by stages)
+
+        Raises ValueError for another name, for ``"opening"`` without an
+        opening model, or without a series (run with ``record="print"``)."""
+        from ._plot import plot_figure
 
         self._need_series("plot()")
-        return plot_result(self, figure)
+        return plot_figure(self, figure)
+
+    def plots(self):
+        """Every figure of ``figures()``, as ``paraload run --plots`` draws
+        them: a dict of name to matplotlib Figure."""
+        self._need_series("plots()")
+        return {name: self.plot(name) for name in self.figures()}
 
     def _need_series(self, what):
         if not self.series:

@@ -20,6 +20,7 @@ struct PyCase {
 void bind_errors(pybind11::module_& m);
 void bind_case(pybind11::module_& m);
 void bind_run(pybind11::module_& m);
+void bind_plot(pybind11::module_& m);
 void bind_study(pybind11::module_& m);
 
 }  // namespace paraload::python

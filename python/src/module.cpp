@@ -8,5 +8,6 @@ PYBIND11_MODULE(_paraload, m) {
     paraload::python::bind_errors(m);
     paraload::python::bind_case(m);
     paraload::python::bind_run(m);
+    paraload::python::bind_plot(m);
     paraload::python::bind_study(m);
 }

@@ -60,10 +60,12 @@ struct RunOut {
     std::string failure_message;
     double failure_time = 0;
     LastState last;
+    bool opening = false;  // inflation by stages: `--plots` draws the opening figure
 };
 
 RunOut run_released(const PyCase& c, const RunArgs& a) {
     RunOut out;
+    out.opening = c.run.input.decelerator.opening.has_value();
     const RunPlan p = plan(c.run, a.overrides);
     const Model model = build_model(c.run.input, p.options);
     SummaryRecorder summary(model);
@@ -126,6 +128,7 @@ py::dict to_python(const RunOut& r, bool listing) {
     d["series"] = series;
     d["units"] = units;
     d["listing"] = listing ? py::object(py::str(r.listing)) : py::none();
+    d["opening"] = r.opening;
     if (r.failed) {
         py::dict f;
         f["message"] = r.failure_message;

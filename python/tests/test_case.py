@@ -152,5 +152,6 @@ def test_integer_and_text_inputs():
 def test_help_has_docstrings():
     assert "schema" in paraload.__doc__ and "paraload.run" in paraload.__doc__
     for f in (paraload.load, paraload.run, paraload.schema, paraload.Case.to_toml,
-              paraload.Case.scale, paraload.Result.plot):
+              paraload.Case.scale, paraload.Result.plot, paraload.Result.plots,
+              paraload.Result.figures):
         assert f.__doc__ and len(f.__doc__) > 20, f

@@ -3,6 +3,7 @@ series, listing, failures, and threads."""
 
 import csv
 import json
+import re
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
@@ -183,20 +184,80 @@ def test_a_run_releases_the_gil():
     assert_runs_without_the_gil(lambda: paraload.run(case, integrator="rk4", record="every_step"))
 
 
-def test_plot_draws_the_series():
+def gnuplot_figures(folder):
+    """The figures `paraload run --plots` drew into `folder`: for each (by its
+    name, runN_<name>.gp) its panels as (CSV column, axis label), read from
+    its gnuplot script."""
+    figures = {}
+    for script in sorted(folder.glob("run1_*.gp")):
+        text = script.read_text()
+        columns = re.search(r"\(columns: ([^;]*);", text).group(1).split()[1::2]
+        labels = re.findall(r"set label 10 '([^']*)' at screen", text)
+        drawn = [columns[int(n) - 1] for n in re.findall(r"plot datafile using 1:(\d+)", text)]
+        figures[script.stem[len("run1_"):]] = list(zip(drawn, labels))
+    return figures
+
+
+@pytest.mark.parametrize("path", [SAMPLE_DECK, REEFED_MAIN])
+def test_plots_are_the_commands_figures(command, tmp_path, path):
     matplotlib = pytest.importorskip("matplotlib")
     matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
+    subprocess.run([command, "run", path, "--plots", str(tmp_path), "--quiet"], check=True)
+    expected = gnuplot_figures(tmp_path)
+    result = paraload.run(paraload.load(path), record="print")
+    assert sorted(result.figures()) == sorted(expected)
+    assert ("opening" in expected) == (path == REEFED_MAIN)
+    figures = result.plots()
+    assert list(figures) == result.figures()
+    for name, panels in expected.items():
+        figure = figures[name]
+        assert isinstance(figure, Figure)
+        axes = figure.get_axes()
+        # One panel per gnuplot panel, top to bottom: its label, its column
+        # against time, one curve (and the peak's marker in the tension figure).
+        assert [ax.get_ylabel() for ax in axes] == [label for _, label in panels], name
+        assert axes[-1].get_xlabel() == "Time [s]"
+        for ax, (column, _) in zip(axes, panels):
+            lines = ax.get_lines()
+            assert len(lines) == (2 if name == "tension" else 1), (name, column)
+            np.testing.assert_array_equal(lines[0].get_xdata(), result.series["T"])
+            np.testing.assert_array_equal(lines[0].get_ydata(), result.series[column])
+        plt.close(figure)
+
+
+def test_plot_figures_and_their_refusals():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
     result = paraload.run(paraload.load(SAMPLE_DECK), record="print")
-    figure = result.plot()
-    axes = figure.get_axes()
-    assert len(axes) == 4
-    line = axes[3].get_lines()[0]
-    np.testing.assert_array_equal(line.get_xdata(), result.series["T"])
-    np.testing.assert_array_equal(line.get_ydata(), result.series["TENS"])
-    marker = axes[3].get_lines()[1]
+    assert result.figures() == ["figure10", "figure10a", "tension"]
+    assert [ax.get_ylabel() for ax in result.plot().get_axes()] == \
+        ["Altitude [m]", "Dynamic pressure [N/m²]", "Velocity [m/s]", "Riser tension [N]"]
+    attitude = result.plot("figure10a").get_axes()
+    assert attitude[2].get_ylabel() == "Flight-path angle [deg]"
+    np.testing.assert_array_equal(attitude[2].get_lines()[0].get_ydata(), result.series["GAMDEG"])
+    tension = result.plot(figure="tension").get_axes()
+    assert len(tension) == 1
+    marker = tension[0].get_lines()[1]
+    assert list(marker.get_xdata()) == [result.summary["peak_tension_time_s"]]
     assert list(marker.get_ydata()) == [result.summary["peak_tension_N"]]
+    assert tension[0].get_ylim()[0] == 0
+    with pytest.raises(ValueError, match=r"figure 'opening': the case has no "
+                                         r"\[decelerator.opening\]"):
+        result.plot("opening")
+    with pytest.raises(ValueError, match=r"figure 'figure11': expected one of 'figure10'"):
+        result.plot("figure11")
+    reefed = paraload.run(paraload.load(REEFED_MAIN), record="print")
+    opening = reefed.plot("opening").get_axes()
+    assert [ax.get_ylabel() for ax in opening] == ["Drag area [m²]", "Riser tension [N]"]
+    np.testing.assert_array_equal(opening[0].get_lines()[0].get_ydata(), reefed.series["CAAP"])
     with pytest.raises(ValueError, match="record"):
         paraload.run(paraload.load(SAMPLE_DECK)).plot()
+    with pytest.raises(ValueError, match="record"):
+        paraload.run(paraload.load(SAMPLE_DECK)).plots()
+    plt.close("all")
 
 
 def test_chosen_times_record_the_first_state_at_or_after_each():
