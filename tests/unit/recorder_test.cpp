@@ -76,6 +76,15 @@ TEST(Recorders, SummaryOnlyKeepsNoBlockAndGivesTheSameSummary) {
         EXPECT_EQ(without.rows, with.rows);
         EXPECT_EQ(with.rows, static_cast<int>(with.blocks.size()));
         EXPECT_EQ(without.final_block, with.final_block);
+        // Adaptive runs evaluate nothing for rows no one records; the rest of
+        // the work is the same.
+        const bool adaptive = s.settings.method != IntegrationMethod::rk4;
+        EXPECT_GT(with.stats.print_evaluations, 0);
+        if (adaptive) {
+            EXPECT_EQ(without.stats.print_evaluations, 0);
+        }
+        EXPECT_EQ(with.rhs_evaluations - with.stats.print_evaluations,
+                  without.rhs_evaluations - without.stats.print_evaluations);
         const RunSummary a = kept_summary.finish(with, 0.), b = bare_summary.finish(without, 0.);
         for (auto p : {&RunSummary::tension, &RunSummary::axial_load, &RunSummary::normal_load,
                        &RunSummary::decel_axial_load, &RunSummary::decel_normal_load,

@@ -362,7 +362,7 @@ TEST(Summary, JsonReadsBackWithTheRequiredKeys) {
     ASSERT_EQ(doc.at("runs").size(), 2u);
     for (const char* key :
          {"peak_tension_N", "peak_tension_time_s", "end_reason", "end_time_s", "steps",
-          "rhs_evaluations", "peak_axial_load_g", "peak_axial_load_time_s",
+          "rhs_evaluations", "print_evaluations", "peak_axial_load_g", "peak_axial_load_time_s",
           "decelerator_peak_dynamic_pressure_Pa", "bridle_slack_intervals", "riser_slack_intervals",
           "bridle_iterations_not_converged", "end_altitude_m", "end_range_m", "wall_time_s",
           "diagnostics"})

@@ -516,13 +516,19 @@ void AdaptiveRun<Stepper>::accept(double t1, const StateVector& x1, const Evalua
     ++result_.steps;
     st.smallest_step = st.accepted_steps == 1 ? h : std::min(st.smallest_step, h);
     st.largest_step = std::max(st.largest_step, h);
+    // The rows inside the step. They do not feed the peak tension (located
+    // on the dense output), so that a run's summary is the same whatever
+    // it records.
     for (double tp = prints_.next(); tp < t1 - prints_.tolerance(); tp = prints_.next()) {
-        const StateVector xp = stepper_.state_at(tp);
-        Evaluation ep{};
-        eval(tp, xp, ep, st.print_evaluations);
-        diag_.check(tp, ep);
-        update_peak(tp, ep.tether.tension);
-        add_block(tp, xp, ep);
+        if (sink_.wants_rows()) {
+            const StateVector xp = stepper_.state_at(tp);
+            Evaluation ep{};
+            eval(tp, xp, ep, st.print_evaluations);
+            diag_.check(tp, ep);
+            add_block(tp, xp, ep);
+        } else {
+            sink_.skip_row();
+        }
         prints_.advance();
     }
     for (const auto& [ts, ev] : flagged_) diag_.check(ts, ev);

@@ -40,6 +40,10 @@ class Recorder {
     // Each printed row (the print schedule's times; `final`: the block after
     // RUN ENDED BY CONSTRAINT).
     virtual void row(double /*t*/, const State&, const Evaluation&, bool /*final*/) {}
+    // Whether row() is used. When no recorder uses rows and no block is
+    // kept, an adaptive run makes no evaluation at the print schedule's
+    // times inside its steps (half a summary-only descent's evaluations).
+    virtual bool wants_rows() const { return true; }
     // The run is over: its events, diagnostics, end and statistics.
     virtual void end(const RunResult&) {}
 };

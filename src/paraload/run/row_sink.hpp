@@ -20,7 +20,14 @@ class RowSink {
             r_.blocks.reserve(expected_blocks(m.input.run));
             storage_.ahead_of(r_.blocks);
         }
+        wants_rows_ = o_.keep_blocks;
+        for (const Recorder* rec : o_.recorders) wants_rows_ = wants_rows_ || rec->wants_rows();
     }
+
+    // Whether anyone takes a row's content; if not, a driver need not
+    // evaluate the model for it (skip_row() counts it instead).
+    bool wants_rows() const { return wants_rows_; }
+    void skip_row() { ++r_.rows; }
 
     // After the result's initial geometry is set, before the first row.
     void begin() {
@@ -56,6 +63,7 @@ class RowSink {
     RunResult& r_;
     const RunOutputs& o_;
     StoragePopulator storage_;
+    bool wants_rows_ = true;
 };
 
 }  // namespace paraload::run_internal

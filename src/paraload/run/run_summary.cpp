@@ -206,6 +206,7 @@ RunSummary SummaryRecorder::finish(const RunResult& result, double wall_time_s) 
 
     out.steps = result.steps;
     out.rhs_evaluations = result.rhs_evaluations;
+    out.print_evaluations = result.stats.print_evaluations;
     out.observed_states = observed_;
     out.wall_time = wall_time_s;
     out.diagnostics = result.diagnostics;

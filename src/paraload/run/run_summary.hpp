@@ -111,6 +111,9 @@ struct RunSummary {
 
     long steps = 0;
     long rhs_evaluations = 0;
+    // Of those, the evaluations made only for printed rows (an adaptive run
+    // makes none when nothing records rows).
+    long print_evaluations = 0;
     long observed_states = 0;
     double wall_time = 0;  // [s]
     std::vector<Diagnostic> diagnostics;
@@ -128,6 +131,7 @@ class SummaryRecorder : public Recorder {
     // (the slack intervals aside, one entry per interval).
     void on_step(double t, const State& s, const Evaluation& e);
     void step(double t, const State& s, const Evaluation& e) override { on_step(t, s, e); }
+    bool wants_rows() const override { return false; }
 
     // An observer bound to this recorder (which must outlive it).
     StepObserver observer();

@@ -143,6 +143,7 @@ class TimeSeriesRecorder : public Recorder {
 
     void step(double t, const State& s, const Evaluation& e) override;
     void row(double t, const State& s, const Evaluation& e, bool final) override;
+    bool wants_rows() const override { return sampling_ == Sampling::every_row; }
 
     Sampling sampling() const { return sampling_; }
     std::size_t size() const { return columns_[0].size(); }

@@ -37,21 +37,14 @@ double peak(const Peak& p) {
 }  // namespace
 
 std::vector<double> case_outputs(const RunSummary& s) {
-    return {s.tension.magnitude,
-            s.tension.time,
-            peak(s.axial_load),
-            peak(s.normal_load),
-            peak(s.decel_axial_load),
-            peak(s.decel_normal_load),
-            peak(s.dynamic_pressure),
-            peak(s.decel_dynamic_pressure),
-            peak(s.alpha),
-            peak(s.decel_alpha),
-            static_cast<double>(s.bridle_slack.size()),
-            static_cast<double>(s.riser_slack.size()),
-            static_cast<double>(static_cast<int>(s.end_reason)),
-            s.end_time,
-            static_cast<double>(s.rhs_evaluations)};
+    return {s.tension.magnitude, s.tension.time, peak(s.axial_load), peak(s.normal_load),
+            peak(s.decel_axial_load), peak(s.decel_normal_load), peak(s.dynamic_pressure),
+            peak(s.decel_dynamic_pressure), peak(s.alpha), peak(s.decel_alpha),
+            static_cast<double>(s.bridle_slack.size()), static_cast<double>(s.riser_slack.size()),
+            static_cast<double>(static_cast<int>(s.end_reason)), s.end_time,
+            // Less the printed rows' evaluations, which depend on what the
+            // run records, not on the case: a rerun with a listing matches.
+            static_cast<double>(s.rhs_evaluations - s.print_evaluations)};
 }
 
 StudyCaseRunner::StudyCaseRunner(CaseRun nominal, Dispersions dispersions, RunOverrides overrides)

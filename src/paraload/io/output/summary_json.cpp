@@ -66,6 +66,7 @@ Json run_json(const RunSummary& s) {
     if (s.end_reason == EndReason::numerical_failure) j["failure_time_s"] = number(s.failure_time);
     j["steps"] = s.steps;
     j["rhs_evaluations"] = s.rhs_evaluations;
+    j["print_evaluations"] = s.print_evaluations;
     j["observed_states"] = s.observed_states;
     j["wall_time_s"] = number(s.wall_time);
 

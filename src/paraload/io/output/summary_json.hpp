@@ -24,7 +24,8 @@
 //   bridle_iterations_not_converged_all_calls  (every call, from the diagnostics; null if unknown),
 //   end_reason: "end_time" | "end_altitude" | "numerical_failure",
 //   end_time_s, end_altitude_m, end_range_m, failure_time_s (numerical_failure only),
-//   steps, rhs_evaluations, observed_states, wall_time_s,
+//   steps, rhs_evaluations, print_evaluations (of those, made only for printed rows),
+//   observed_states, wall_time_s,
 //   diagnostics: [{"severity": "warning"|"fatal", "time_s", "code", "message"}],
 //   events: [{"time_s", "kind": "riser-slack"|..., "description", "located"}]
 //     (integrate/events.hpp; located false: a fixed step bracketed it)
