@@ -23,6 +23,10 @@ class FakeSchema : public CaseInputs {
         inputs_["decelerator.inflation.area"] = {Dimension::area, 0, true, std::nullopt,
                                                  std::nullopt};
         inputs_["decelerator.reefing_stages"] = {Dimension::dimensionless, 2, false, 1.0, 3.0};
+        inputs_["initial.decelerator.velocity"] = {Dimension::speed, 180, false, 0.0, 3000.0};
+        inputs_["forebody.mass"] = {Dimension::mass, 1000, false, 0.0, std::nullopt};
+        inputs_["decelerator.inflation.time"] = {Dimension::time, 0, true, std::nullopt,
+                                                 std::nullopt};
     }
     std::optional<InputInfo> describe(std::string_view path) const override {
         const auto it = inputs_.find(std::string(path));
@@ -261,4 +265,78 @@ TEST(StudyDispersions, OtherMistakesNamed) {
     ASSERT_EQ(all.size(), 2u);
     EXPECT_NE(all[0].find("line 1:"), std::string::npos);
     EXPECT_NE(all[1].find("line 4:"), std::string::npos);
+}
+
+// One draw moving several inputs: the same deviation (absolute), fraction
+// (relative) or factor, each linked input set from the case's one value.
+TEST(StudyDispersions, AlsoMovesLinkedInputsWithTheSameDraw) {
+    FakeSchema schema;
+    const Dispersions d = read_dispersions(R"(
+[dispersions."initial.velocity"]
+distribution = "normal"
+sigma = "2 m/s"
+also = ["initial.decelerator.velocity"]
+[dispersions."decelerator.mass"]
+distribution = "uniform"
+apply = "relative"
+lower = "-3 %"
+upper = "3 %"
+also = ["forebody.mass"]
+[dispersions."decelerator.inflation.area"]
+apply = "factor"
+distribution = "uniform"
+lower = 0.9
+upper = 1.1
+also = ["decelerator.inflation.time"]
+)",
+                                           "case.toml", schema);
+    ASSERT_EQ(d.inputs.size(), 3u);
+    const DispersionSampler sampler(d, 7, 10, Sampling::monte_carlo);
+    for (std::uint64_t i = 0; i < 10; ++i) {
+        const auto v = sampler.values(i);
+        ASSERT_EQ(v.size(), 3u);  // one column a dispersion, not a linked input
+        apply_values(d, v, schema);
+        EXPECT_DOUBLE_EQ(schema.set_.at("initial.decelerator.velocity") - 180, v[0] - 187.5);
+        EXPECT_DOUBLE_EQ(schema.set_.at("forebody.mass") / 1000, v[1] / 50);
+        EXPECT_NE(schema.set_.at("forebody.mass"), 1000.);
+        EXPECT_EQ(schema.scaled_.at("decelerator.inflation.time"), v[2]);
+        EXPECT_EQ(schema.scaled_.at("decelerator.inflation.area"), v[2]);
+    }
+}
+
+TEST(StudyDispersions, AlsoRefusesWhatItCannotMove) {
+    const std::string head =
+        "[dispersions.\"initial.velocity\"]\ndistribution = \"uniform\"\nlower = \"150 "
+        "m/s\"\nupper = \"200 m/s\"\n";
+    EXPECT_NE(one_problem(head + "also = [\"initial.nothing\"]\n")
+                  .find("line 5:field dispersions.initial.velocity.also: expected the path of an "
+                        "input, found \"initial.nothing\""),
+              std::string::npos);
+    EXPECT_NE(one_problem(head + "also = [\"decelerator.mass\"]\n")
+                  .find("expected an input of the same kind and dimension as initial.velocity "
+                        "(m/s), found decelerator.mass (kg)"),
+              std::string::npos);
+    EXPECT_NE(one_problem(head + "also = \"initial.decelerator.velocity\"\n")
+                  .find("expected a non-empty array of input paths"),
+              std::string::npos);
+    EXPECT_NE(one_problem(head + "also = [\"initial.velocity\"]\n")
+                  .find("expected an input not dispersed otherwise, found initial.velocity"),
+              std::string::npos);
+    // Linked to an input dispersed on its own, in either order of the file.
+    const std::string own =
+        "[dispersions.\"initial.decelerator.velocity\"]\ndistribution = \"normal\"\nsigma = "
+        "1\n";
+    EXPECT_NE(
+        one_problem(head + "also = [\"initial.decelerator.velocity\"]\n" + own).find("dispersed"),
+        std::string::npos);
+    EXPECT_NE(
+        one_problem(own + head + "also = [\"initial.decelerator.velocity\"]\n").find("dispersed"),
+        std::string::npos);
+    // The linked input's own plausible range, at the draw's bounds moved to
+    // its nominal: 180 + (1.5 - 187.5) m/s is below 0.
+    EXPECT_NE(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"uniform\"\n"
+                          "lower = \"1.5 m/s\"\nupper = \"200 m/s\"\n"
+                          "also = [\"initial.decelerator.velocity\"]\n")
+                  .find("plausible range [0, 3000] m/s, found -6 m/s"),
+              std::string::npos);
 }

@@ -172,13 +172,16 @@ class Reader {
                     "\", which is none (paraload schema lists them)");
             return;
         }
-        for (const auto& other : d.inputs)
-            if (other.path == path) {
+        for (const auto& other : d.inputs) {
+            bool linked_there = false;
+            for (const LinkedInput& l : other.also) linked_there = linked_there || l.path == path;
+            if (other.path == path || linked_there) {
                 add(line, field,
                     "expected each input dispersed once, found it dispersed also at line " +
-                        std::to_string(other.line));
+                        std::to_string(other.line) + (linked_there ? " (its also)" : ""));
                 return;
             }
+        }
         DispersedInput in;
         in.path = path;
         in.line = line;
@@ -235,7 +238,7 @@ class Reader {
         bool ok = true;
         for (const auto& [key, node] : t) {
             const std::string k(key.str());
-            if (k == "distribution" || k == "apply") continue;
+            if (k == "distribution" || k == "apply" || k == "also") continue;
             if (std::find(keys.allowed.begin(), keys.allowed.end(), k) == keys.allowed.end()) {
                 add(line_of(node), field + "." + k,
                     "unknown key for a " + std::string(kind->first) + " distribution, expected " +
@@ -289,7 +292,78 @@ class Reader {
             return;
         }
         if (in.application != Application::factor && !plausible(in, *info, field)) return;
+        if (const toml::node* a = t.get("also"); a && !linked(*a, *info, field, d, in)) return;
         d.inputs.push_back(std::move(in));
+    }
+
+    // `also`: inputs moved by the same draw. Each is an input of the same
+    // dimension and kind (a table only by a factor), not dispersed on its
+    // own, and within its plausible range at the draw's bounds.
+    bool linked(const toml::node& node, const InputInfo& info, const std::string& field,
+                const Dispersions& d, DispersedInput& in) {
+        const std::string at = field + ".also";
+        const toml::array* names = node.as_array();
+        if (!names || names->empty()) {
+            add(line_of(node), at,
+                "expected a non-empty array of input paths (such as [\"initial.decelerator."
+                "speed\"]), found " +
+                    describe(node));
+            return false;
+        }
+        for (const toml::node& n : *names) {
+            const auto* s = n.as_string();
+            const std::string path = s ? s->get() : "";
+            const auto other = s ? schema_.describe(path) : std::nullopt;
+            std::string problem;
+            if (!s)
+                problem = "expected an input's path as a string, found " + describe(n);
+            else if (!other)
+                problem = "expected the path of an input, found \"" + path +
+                          "\", which is none (paraload schema lists them)";
+            else if (other->is_table != info.is_table ||
+                     (in.application != Application::factor && other->dimension != info.dimension))
+                problem = "expected an input of the same kind and dimension as " + in.path + " (" +
+                          std::string(si_unit(info.dimension)) +
+                          (info.is_table ? ", a table" : "") + "), found " + path + " (" +
+                          std::string(si_unit(other->dimension)) +
+                          (other->is_table ? ", a table" : "") + ")";
+            else if (path == in.path || dispersed(d, in, path))
+                problem = "expected an input not dispersed otherwise, found " + path +
+                          ", which is already";
+            if (!problem.empty()) {
+                add(line_of(n), at, problem);
+                return false;
+            }
+            LinkedInput l{path, in.application == Application::factor ? 1.0 : other->nominal};
+            in.also.push_back(l);
+            if (in.application == Application::factor) continue;
+            // The linked input's own range at the draw's bounds.
+            DispersedInput shifted = in;
+            shifted.nominal = l.nominal;
+            if (in.application == Application::absolute) {
+                Distribution& q = shifted.distribution;
+                const double by = l.nominal - in.nominal;
+                q.mean += by;
+                q.median += by;
+                q.mode += by;
+                q.lower += by;
+                q.upper += by;
+                for (double& v : q.values) v += by;
+            }
+            if (!plausible(shifted, *other, at + " " + path)) return false;
+        }
+        return true;
+    }
+
+    static bool dispersed(const Dispersions& d, const DispersedInput& in, const std::string& path) {
+        for (const LinkedInput& l : in.also)
+            if (l.path == path) return true;
+        for (const DispersedInput& other : d.inputs) {
+            if (other.path == path) return true;
+            for (const LinkedInput& l : other.also)
+                if (l.path == path) return true;
+        }
+        return false;
     }
 
     // Bounded distributions: their bounds, as values of the input, within
@@ -523,13 +597,30 @@ std::vector<double> DispersionSampler::values(std::uint64_t case_index) const {
     return u;
 }
 
+double linked_value(const DispersedInput& in, const LinkedInput& linked, double value) {
+    switch (in.application) {
+        case Application::absolute:
+            return linked.nominal + (value - in.nominal);
+        case Application::relative:
+            return in.nominal != 0 ? linked.nominal * (value / in.nominal) : linked.nominal;
+        case Application::factor:
+            return value;
+    }
+    return value;
+}
+
 void apply_values(const Dispersions& d, std::span<const double> values, CaseInputs& target) {
     if (values.size() != d.inputs.size()) throw std::invalid_argument("wrong number of values");
     for (std::size_t j = 0; j < values.size(); ++j) {
-        if (d.inputs[j].application == Application::factor)
-            target.scale(d.inputs[j].path, values[j]);
-        else
-            target.set(d.inputs[j].path, values[j]);
+        const DispersedInput& in = d.inputs[j];
+        const auto put = [&](const std::string& path, double v) {
+            if (in.application == Application::factor)
+                target.scale(path, v);
+            else
+                target.set(path, v);
+        };
+        put(in.path, values[j]);
+        for (const LinkedInput& l : in.also) put(l.path, linked_value(in, l, values[j]));
     }
 }
 

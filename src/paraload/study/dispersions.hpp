@@ -22,6 +22,12 @@
 //   lower = 0.95
 //   upper = 1.05
 //
+//   [dispersions."initial.speed"]          # one draw moving several inputs
+//   distribution = "normal"
+//   sigma = "3 m/s"
+//   also = ["initial.decelerator.speed"]   # by the same amount (absolute),
+//                                          # fraction (relative) or factor
+//
 //   [dispersions.correlation]              # Spearman rank correlations
 //   inputs = ["initial.velocity", "decelerator.mass"]
 //   matrix = [[1, 0.3], [0.3, 1]]
@@ -69,8 +75,15 @@ class CaseInputs {
     virtual void scale(std::string_view path, double factor) = 0;
 };
 
+// An input that moves with another's draw (its `also`).
+struct LinkedInput {
+    std::string path;
+    double nominal = 0;  // SI; 1 for a factor
+};
+
 struct DispersedInput {
     std::string path;
+    std::vector<LinkedInput> also;  // set from the same draw, in the file's order
     Application application = Application::absolute;
     Distribution distribution;  // of q, in SI, fractions or factors
     double nominal = 0;         // SI; 1 for a factor
@@ -103,7 +116,12 @@ class DispersionSampler {
     Sampler sampler_;
 };
 
-// Applies case values to a case: set() for scalars, scale() for factors.
+// The value of a linked input for its dispersion's drawn `value`: the same
+// deviation from the nominal (absolute), fraction (relative) or factor.
+double linked_value(const DispersedInput& in, const LinkedInput& linked, double value);
+
+// Applies case values to a case: set() for scalars, scale() for factors,
+// each input's `also` from the same value.
 void apply_values(const Dispersions& dispersions, std::span<const double> values,
                   CaseInputs& target);
 

@@ -108,9 +108,15 @@ RerunCase rerun_case(const StudyInfo& info, const CaseRow& row, const std::strin
         "tables are left out.",
     };
     if (d.correlation) notes.header.push_back("Some draws were correlated (a Gaussian copula).");
-    for (std::size_t k = 0; k < d.inputs.size(); ++k)
-        notes.inputs[d.inputs[k].path].push_back(
-            drawn_note(d.inputs[k], row.inputs[k], row.case_index));
+    for (std::size_t k = 0; k < d.inputs.size(); ++k) {
+        const DispersedInput& in = d.inputs[k];
+        notes.inputs[in.path].push_back(drawn_note(in, row.inputs[k], row.case_index));
+        for (const LinkedInput& l : in.also)
+            notes.inputs[l.path].push_back(
+                "moved with " + in.path + " for case " + std::to_string(row.case_index) + ": " +
+                toml_number(linked_value(in, l, row.inputs[k])) +
+                (in.application == Application::factor ? " x the file's values" : " (SI)"));
+    }
     out.toml = write_case_toml(run, notes);
     return out;
 }
