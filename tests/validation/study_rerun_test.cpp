@@ -64,12 +64,16 @@ double summary_value(const nlohmann::json& run, const std::string& name) {
         ADD_FAILURE() << "unknown end reason " << run.at(name);
         return -1;
     }
+    // The study's evaluations leave out the printed rows' (rerun prints).
+    if (name == "rhs_evaluations")
+        return run.at(name).get<double>() - run.at("print_evaluations").get<double>();
     const nlohmann::json& v = run.at(name);
     return v.is_null() ? std::nan("") : v.get<double>();
 }
 
-// Reruns case `index` of `study` and runs the file: the summary's values
-// equal the stored row's, bit for bit (NaN: both absent).
+// Reruns case `index` of `study` and runs the file with its time history
+// and listing: the summary's values equal the stored row's, bit for bit
+// (NaN: both absent), though the study recorded the summary alone.
 void expect_rerun_reproduces(const StudyTempDir& dir, const std::string& study,
                              std::uint64_t index) {
     SCOPED_TRACE("case " + std::to_string(index));
@@ -89,7 +93,8 @@ void expect_rerun_reproduces(const StudyTempDir& dir, const std::string& study,
     EXPECT_EQ(notes, info.inputs.size()) << text;
     EXPECT_EQ(text.find("\n[dispersions"), std::string::npos);
 
-    o = run_paraload(dir, "run " + toml + " -q --summary " + json);
+    o = run_paraload(dir, "run " + toml + " -q --summary " + json + " --csv " +
+                              dir.file("case.csv") + " --listing " + dir.file("case.lst"));
     ASSERT_EQ(o.status, 0) << o.err;
     const auto row = read_case(study, index);
     ASSERT_TRUE(row.has_value());
@@ -139,6 +144,9 @@ TEST(StudyRerun, TheSampleStudysCasesAreReproducedBitForBit) {
             .status,
         0);
     for (const std::uint64_t index : {0u, 5u, 11u}) expect_rerun_reproduces(dir, study, index);
+    // The speed's draw moved the decelerator's speed too, noted in place.
+    EXPECT_NE(slurp(dir.file("case5.toml")).find("# moved with initial.speed for case 5: "),
+              std::string::npos);
 }
 
 TEST(StudyRerun, AnglesChoicesAndCorrelatedDrawsAreReproducedBitForBit) {
