@@ -40,6 +40,7 @@ class LastState : public Recorder {
         state = s;
         seen = true;
     }
+    bool wants_rows() const override { return false; }
     double time = 0;
     State state{};
     bool seen = false;
