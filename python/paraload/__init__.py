@@ -70,8 +70,9 @@ def run(case, equations=None, integrator=None, rtol=None, atol=None, max_step=No
     of switch name to bool) override the case's, as the command line's
     options do. ``record`` chooses the series: "summary" (none: the fastest),
     "print" (every printed row, as the CSV), "every_step" (every accepted
-    state); ``times`` (a sorted list [s]) records the first state at or after
-    each. ``listing=True`` keeps the 1973 listing (``Result.listing()``).
+    state); ``times`` (a sorted list [s]) records the state at each time (on
+    the dense output under dopri5 and ros34pw2; under rk4 the first step at
+    or after it). ``listing=True`` keeps the 1973 listing (``Result.listing()``).
 
     The GIL is released while the case runs: threads run cases in parallel.
     Raises InputError for a case that does not validate and NumericalFailure

@@ -266,5 +266,11 @@ def test_chosen_times_record_the_first_state_at_or_after_each():
     t = result.series["T"]
     assert len(t) == len(times)
     assert np.all(t >= np.array(times)) and np.all(t - np.array(times) < 0.05)
+
+
+def test_chosen_times_are_exact_under_an_adaptive_integrator():
+    times = [0.5, 1.0, 2.125, 7.0]
+    result = paraload.run(paraload.load(SAMPLE_MANUAL), integrator="dopri5", times=times)
+    np.testing.assert_array_equal(result.series["T"], times)
     with pytest.raises(ValueError, match="either record= or times="):
         paraload.run(paraload.load(SAMPLE_DECK), record="print", times=times)

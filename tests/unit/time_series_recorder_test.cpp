@@ -149,41 +149,81 @@ TEST(TimeSeriesRecorder, EveryStepHasEachAcceptedStateInTimeOrder) {
     }
 }
 
-TEST(TimeSeriesRecorder, ChosenTimesTakeTheFirstAcceptedStateAtOrAfterEach) {
+// Chosen times: an adaptive run answers each with the state at the time
+// itself, from its dense output (a printed row's time gives that row bit for
+// bit); rk4 with the first step at or after it.
+TEST(TimeSeriesRecorder, ChosenTimesAreSampledOnTheDenseOutput) {
     for (const Variant& v : setups()) {
         SCOPED_TRACE(v.name);
         const Model m = sample_model(v.options);
         const RunControl& rc = m.input.run;
-        // Before the start, at it, two off the step grid, one repeated, and
-        // one after the end (never reached).
+        const bool adaptive = v.settings.method != IntegrationMethod::rk4;
+        // The printed rows' times, from a first run.
+        TimeSeriesRecorder rows = TimeSeriesRecorder::every_row(m);
+        {
+            RunOutputs o;
+            o.recorders = {&rows};
+            o.keep_blocks = false;
+            (void)run_case(m, 1, v.settings, o);
+        }
+        const std::vector<double>& row_t = rows.column("T");
+        ASSERT_GT(row_t.size(), 40u);
+        const std::size_t r1 = row_t.size() / 5, r2 = row_t.size() / 2;  // at 0.2 and 0.5 of it
+        // Before the start, at it, two off the print grid, one repeated, two
+        // printed rows' times, and one after the end (never reached).
         const double t0 = rc.start_time, span = rc.end_time - rc.start_time;
         const std::vector<double> asked{
-            t0 - 1,          t0, t0 + 0.1234567 * span, t0 + 0.31 * span, t0 + 0.31 * span,
-            rc.end_time + 10};
+            t0 - 1,           t0,        t0 + 0.1234567 * span, row_t[r1], t0 + 0.31 * span,
+            t0 + 0.31 * span, row_t[r2], rc.end_time + 10};
         TimeSeriesRecorder chosen = TimeSeriesRecorder::at_times(m, asked);
         TimeSeriesRecorder all = TimeSeriesRecorder::every_step(m);
         RunOutputs outputs;
         outputs.recorders = {&chosen, &all};
         outputs.keep_blocks = false;
-        (void)run_case(m, 1, v.settings, outputs);
+        const RunResult r = run_case(m, 1, v.settings, outputs);
         ASSERT_EQ(chosen.times(), asked);
         ASSERT_EQ(chosen.size(), asked.size() - 1);  // the run ends before the last
         // Reserved once for the times asked, never regrown by the steps.
         for (std::size_t c = 0; c < kSeriesColumns; ++c)
             EXPECT_EQ(chosen.column(c).capacity(), asked.size()) << kPrintColumnTable[c].name;
+        const auto same = [](double a, double b) {
+            return a == b || (std::isnan(a) && std::isnan(b));
+        };
         const std::vector<double>& every_t = all.column("T");
         ASSERT_LT(every_t.back(), asked.back());
-        for (std::size_t i = 0; i < chosen.size(); ++i) {
+        EXPECT_EQ(chosen.column("T")[0], t0);  // before the start: the start
+        for (std::size_t i = 1; i < chosen.size(); ++i) {
             SCOPED_TRACE(i);
+            if (adaptive) {
+                EXPECT_EQ(chosen.column("T")[i], asked[i]);
+                continue;
+            }
             const auto j = static_cast<std::size_t>(
                 std::lower_bound(every_t.begin(), every_t.end(), asked[i]) - every_t.begin());
             ASSERT_LT(j, every_t.size());
             EXPECT_GE(chosen.column("T")[i], asked[i]);
-            for (std::size_t c = 0; c < kSeriesColumns; ++c) {
-                const double a = chosen.column(c)[i], b = all.column(c)[j];
-                EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b)))
+            for (std::size_t c = 0; c < kSeriesColumns; ++c)
+                EXPECT_TRUE(same(chosen.column(c)[i], all.column(c)[j]))
                     << kPrintColumnTable[c].name;
+        }
+        if (adaptive) {
+            // At a printed row's time, the row itself.
+            for (const auto& [i, row] : {std::pair<std::size_t, std::size_t>{3, r1}, {6, r2}})
+                for (std::size_t c = 0; c < kSeriesColumns; ++c)
+                    EXPECT_TRUE(same(chosen.column(c)[i], rows.column(c)[row]))
+                        << i << ' ' << kPrintColumnTable[c].name;
+            // Off the grid, between the accepted states around it.
+            for (const std::size_t i : {2u, 4u}) {
+                const auto j = static_cast<std::size_t>(
+                    std::lower_bound(every_t.begin(), every_t.end(), asked[i]) - every_t.begin());
+                ASSERT_GT(j, 0u);
+                const double z = chosen.column("Z")[i], za = all.column("Z")[j - 1],
+                             zb = all.column("Z")[j];
+                EXPECT_LE(z, std::max(za, zb) + 1e-9);
+                EXPECT_GE(z, std::min(za, zb) - 1e-9);
             }
+            // One evaluation a time inside a step, counted as output's.
+            EXPECT_GT(r.stats.print_evaluations, 0);
         }
     }
 }

@@ -531,6 +531,14 @@ void AdaptiveRun<Stepper>::accept(double t1, const StateVector& x1, const Evalua
         }
         prints_.advance();
     }
+    // The chosen times inside the step, on its dense output.
+    sink_.sample_inside(t1, [&](double ts) {
+        const StateVector xs = stepper_.state_at(ts);
+        Evaluation es{};
+        eval(ts, xs, es, st.print_evaluations);
+        diag_.check(ts, es);
+        return std::pair<State, Evaluation>{unpack(xs), es};
+    });
     for (const auto& [ts, ev] : flagged_) diag_.check(ts, ev);
     const bool same_piece =
         !riser_slack(e_) && !riser_slack(e1) && e_.tether.configuration == e1.tether.configuration;

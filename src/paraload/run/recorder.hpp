@@ -16,6 +16,8 @@
 // recorder that ignores a call.
 #pragma once
 
+#include <span>
+
 #include <vector>
 
 #include "paraload/dynamics/equations_of_motion.hpp"
@@ -44,6 +46,13 @@ class Recorder {
     // kept, an adaptive run makes no evaluation at the print schedule's
     // times inside its steps (half a summary-only descent's evaluations).
     virtual bool wants_rows() const { return true; }
+    // Times [s], sorted, at which the recorder wants the state: sample() is
+    // called once for each the run reaches, in order. An adaptive run gives
+    // the state at the time itself, from its dense output; a fixed-step run
+    // the first step at or after it (with that step's time). A time before
+    // the start is answered at the start.
+    virtual std::span<const double> sample_times() const { return {}; }
+    virtual void sample(double /*t*/, const State&, const Evaluation&) {}
     // The run is over: its events, diagnostics, end and statistics.
     virtual void end(const RunResult&) {}
 };

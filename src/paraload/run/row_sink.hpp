@@ -3,6 +3,11 @@
 // recorders and, when the caller keeps them, to RunResult::blocks.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <vector>
+
 #include "paraload/dynamics/model.hpp"
 #include "paraload/run/print_record_builder.hpp"
 #include "paraload/run/print_record_storage.hpp"
@@ -22,6 +27,28 @@ class RowSink {
         }
         wants_rows_ = o_.keep_blocks;
         for (const Recorder* rec : o_.recorders) wants_rows_ = wants_rows_ || rec->wants_rows();
+        for (Recorder* rec : o_.recorders)
+            if (!rec->sample_times().empty()) samplers_.push_back({rec, rec->sample_times(), 0});
+    }
+
+    // The earliest chosen time not yet sampled; +inf when none.
+    double next_sample() const {
+        double t = HUGE_VAL;
+        for (const Sampler& s : samplers_)
+            if (s.next < s.times.size()) t = std::min(t, s.times[s.next]);
+        return t;
+    }
+
+    // The chosen times before t1 inside a step, each from `at(t)` (the
+    // state and evaluation there, one evaluation for all who want it).
+    template <typename At>
+    void sample_inside(double t1, At&& at) {
+        for (double ts = next_sample(); ts < t1; ts = next_sample()) {
+            const auto [s, e] = at(ts);
+            for (Sampler& sm : samplers_)
+                for (; sm.next < sm.times.size() && sm.times[sm.next] <= ts; ++sm.next)
+                    sm.recorder->sample(ts, s, e);
+        }
     }
 
     // Whether anyone takes a row's content; if not, a driver need not
@@ -34,9 +61,13 @@ class RowSink {
         for (Recorder* rec : o_.recorders) rec->begin(r_);
     }
 
+    // An accepted state; the chosen times up to it are sampled there.
     void step(double t, const State& s, const Evaluation& e) {
         if (o_.observer && o_.observer->on_step) o_.observer->on_step(t, s, e);
         for (Recorder* rec : o_.recorders) rec->step(t, s, e);
+        for (Sampler& sm : samplers_)
+            for (; sm.next < sm.times.size() && sm.times[sm.next] <= t; ++sm.next)
+                sm.recorder->sample(t, s, e);
     }
 
     void row(double t, const State& s, const Evaluation& e, bool final) {
@@ -64,6 +95,12 @@ class RowSink {
     const RunOutputs& o_;
     StoragePopulator storage_;
     bool wants_rows_ = true;
+    struct Sampler {
+        Recorder* recorder;
+        std::span<const double> times;
+        std::size_t next;
+    };
+    std::vector<Sampler> samplers_;
 };
 
 }  // namespace paraload::run_internal

@@ -78,18 +78,11 @@ bool TimeSeriesRecorder::repeats_last(const PrintRecord& r) const {
 }
 
 void TimeSeriesRecorder::step(double t, const State& s, const Evaluation& e) {
-    if (sampling_ == Sampling::every_step) {
-        append(build_print_record(*model_, t, s, e));
-        return;
-    }
-    if (sampling_ != Sampling::chosen_times || next_time_ >= times_.size() ||
-        t < times_[next_time_])
-        return;
-    const PrintRecord r = build_print_record(*model_, t, s, e);
-    while (next_time_ < times_.size() && t >= times_[next_time_]) {
-        append(r);
-        ++next_time_;
-    }
+    if (sampling_ == Sampling::every_step) append(build_print_record(*model_, t, s, e));
+}
+
+void TimeSeriesRecorder::sample(double t, const State& s, const Evaluation& e) {
+    if (sampling_ == Sampling::chosen_times) append(build_print_record(*model_, t, s, e));
 }
 
 void TimeSeriesRecorder::row(double t, const State& s, const Evaluation& e, bool final) {

@@ -14,13 +14,12 @@
 //     sides of a located event, the end of the run);
 //   - every printed row (the row hook: the print schedule's rows and the
 //     final one, skipped when it repeats the row before it, as in the CSV);
-//   - at chosen times, a sorted list: for each time, the first accepted
-//     state at or after it, so an entry's T may lie past the time asked for
-//     by up to one step (the hooks give no state between accepted ones).
-//     One entry per chosen time the run reaches, in order; a state that
-//     reaches several of them is recorded once for each. For entries
-//     exactly at given times, make those times the print schedule (DT, DTP)
-//     and record every row.
+//   - at chosen times, a sorted list (Recorder::sample_times): one entry per
+//     chosen time the run reaches, in order. Under dopri5 and ros34pw2 the
+//     entry is the state at the time itself, from the step's dense output
+//     (one evaluation there, as for a printed row); under rk4, the first
+//     step at or after it, so its T may lie past the time by up to a step.
+//     A time before the start is answered by the start.
 //
 //   TimeSeriesRecorder series = TimeSeriesRecorder::every_row(model);
 //   RunOutputs outputs;
@@ -68,6 +67,11 @@ class TimeSeriesRecorder : public Recorder {
     void step(double t, const State& s, const Evaluation& e) override;
     void row(double t, const State& s, const Evaluation& e, bool final) override;
     bool wants_rows() const override { return sampling_ == Sampling::every_row; }
+    std::span<const double> sample_times() const override {
+        return sampling_ == Sampling::chosen_times ? std::span<const double>(times_)
+                                                   : std::span<const double>();
+    }
+    void sample(double t, const State& s, const Evaluation& e) override;
 
     Sampling sampling() const { return sampling_; }
     std::size_t size() const { return columns_[0].size(); }
@@ -91,7 +95,6 @@ class TimeSeriesRecorder : public Recorder {
     Sampling sampling_;
     std::array<std::vector<double>, kSeriesColumns> columns_;
     std::vector<double> times_;
-    std::size_t next_time_ = 0;
 };
 
 }  // namespace paraload
