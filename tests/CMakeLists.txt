@@ -12,6 +12,7 @@ target_link_libraries(paraload_test_support INTERFACE paraload::paraload GTest::
 if(TARGET SQLite::SQLite3)
   target_link_libraries(paraload_test_support INTERFACE SQLite::SQLite3)
 endif()
+target_include_directories(paraload_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(paraload_test_support INTERFACE
   PARALOAD_TEST_DATA="${PARALOAD_TEST_DATA}"
   PARALOAD_EXECUTABLE="$<TARGET_FILE:paraload>")

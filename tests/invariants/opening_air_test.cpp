@@ -18,9 +18,13 @@
 #include "paraload/inflation/inflation_schedule.hpp"
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/run/run_control.hpp"
+#include "text_file.hpp"
 
 namespace paraload {
 namespace {
+
+using paraload::test::read_text;
+using paraload::test::replaced;
 
 const std::string kExamples = std::string(PARALOAD_TEST_DATA) + "/../examples";
 constexpr double kFt2 = 0.09290304;
@@ -28,22 +32,6 @@ constexpr double kD0 = 151 * 0.3048;
 constexpr double kFullArea = 17800 * kFt2;
 constexpr double kInitialArea = 15 * kFt2;
 constexpr double kDryInertia = 418000 * 1.3558179483314004;  // slug ft^2 in kg m^2
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// `text` with `from` replaced by `to` (which must occur once).
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-}
 
 // The shape's keys after include_enclosed_air.
 std::string with_opening_keys(std::string text, const std::string& keys) {

@@ -16,27 +16,15 @@
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_summary.hpp"
+#include "text_file.hpp"
 
 namespace paraload {
 namespace {
 
+using paraload::test::read_text;
+using paraload::test::replaced;
+
 const std::string kExamples = std::string(PARALOAD_TEST_DATA) + "/../examples";
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// `text` with `from` replaced by `to` (which must occur once).
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-}
 
 IntegratorSettings dopri5() {
     IntegratorSettings s;

@@ -16,11 +16,14 @@
 
 #include "paraload/study/study_store.hpp"
 #include "study_temp_dir.hpp"
+#include "text_file.hpp"
 
 using namespace paraload::study;
 namespace fs = std::filesystem;
 
 namespace {
+
+using paraload::test::read_text;
 
 const std::string example = std::string(PARALOAD_TEST_DATA) + "/../examples/sample_dispersion.toml";
 
@@ -59,17 +62,6 @@ void execute(const std::string& path, const std::string& sql) {
     sqlite3_free(error);
     sqlite3_close(db);
     ASSERT_EQ(rc, SQLITE_OK) << message;
-}
-
-std::string read_text(const std::string& path) {
-    std::string text;
-    if (FILE* f = std::fopen(path.c_str(), "rb")) {
-        char buffer[4096];
-        std::size_t n;
-        while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-        std::fclose(f);
-    }
-    return text;
 }
 
 std::size_t count(const std::string& text, const std::string& what) {

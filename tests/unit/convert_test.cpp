@@ -21,20 +21,15 @@
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/io/case/case_keys.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
+#include "text_file.hpp"
 
 namespace paraload {
 namespace {
 
+using paraload::test::read_text;
+
 const std::string kDeckPath = std::string(PARALOAD_TEST_DATA) + "/validation/data/sample.deck";
 const std::string kExamples = std::string(PARALOAD_TEST_DATA) + "/../examples";
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    EXPECT_TRUE(in.good()) << path;
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::uint64_t bits(double v) {
     return std::bit_cast<std::uint64_t>(v);

@@ -18,22 +18,18 @@
 #include "paraload/input/validation.hpp"
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
+#include "text_file.hpp"
 
 namespace paraload {
 namespace {
+
+using paraload::test::read_text;
 
 constexpr double kRad = std::numbers::pi / 180.0;
 const std::string kData = PARALOAD_TEST_DATA;
 
 Case sample() {
     return read_deck_file(kData + "/../examples/sample.deck").runs.front();
-}
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 // The messages of validate_case() for `c`, one a line.

@@ -10,24 +10,17 @@
 
 #include "paraload/dynamics/model.hpp"
 #include "paraload/io/case/case_file.hpp"
+#include "text_file.hpp"
 
 namespace paraload {
 namespace {
 
+using paraload::test::replaced;
+
 const std::string kExample = std::string(PARALOAD_TEST_DATA) + "/../examples/reefed_main.toml";
 
 std::string example() {
-    std::ifstream in(kExample);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
+    return paraload::test::read_text(kExample);
 }
 
 std::string refusal(const std::string& text) {

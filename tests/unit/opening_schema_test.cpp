@@ -27,18 +27,14 @@
 #include "paraload/study/case_runner.hpp"
 #include "paraload/study/schema_inputs.hpp"
 #include "paraload/study/study_store.hpp"
+#include "text_file.hpp"
 
 namespace paraload {
 namespace {
 
-const std::string kExamples = std::string(PARALOAD_TEST_DATA) + "/../examples";
+using paraload::test::read_text;
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+const std::string kExamples = std::string(PARALOAD_TEST_DATA) + "/../examples";
 
 std::string example() {
     return read_text(kExamples + "/reefed_main.toml");

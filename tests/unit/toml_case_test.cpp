@@ -22,22 +22,17 @@
 #include "paraload/input/validation.hpp"
 #include "paraload/io/case/case_keys.hpp"
 #include "paraload/io/deck/deck_reader.hpp"
+#include "text_file.hpp"
 
 namespace paraload {
 namespace {
+
+using paraload::test::read_text;
 
 constexpr double kRad = std::numbers::pi / 180.0;
 const std::string kData = PARALOAD_TEST_DATA;
 const std::string kExamples = kData + "/../examples";
 const std::string kBadCases = kData + "/bad_cases";
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    EXPECT_TRUE(in.good()) << path;
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // The message of a refused text, or "(accepted)".
 std::string refusal(const std::string& text, const std::string& name = "t.toml") {
