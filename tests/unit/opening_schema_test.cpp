@@ -24,6 +24,8 @@
 #include "paraload/input/validation.hpp"
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/io/case/case_writer.hpp"
+#include "paraload/run/run_control.hpp"
+#include "paraload/run/run_summary.hpp"
 #include "paraload/study/case_runner.hpp"
 #include "paraload/study/schema_inputs.hpp"
 #include "paraload/study/study_store.hpp"
@@ -281,6 +283,54 @@ int run_paraload(const std::string& arguments) {
     const std::string command = std::string(PARALOAD_EXECUTABLE) + " " + arguments;
     const int status = std::system(command.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A disreef trigger's value by path: the cutter time a study disperses.
+TEST(OpeningSchema, ATriggersValueIsAnInputByPath) {
+    Case c = example_run().input;
+    const std::string cutter = "decelerator.opening.stages[1].disreef.time_from_line_stretch";
+    EXPECT_EQ(real(c, cutter), 10.);
+    set_input(c, cutter, "12 s");
+    EXPECT_EQ(c.decelerator.opening->stages[0].disreef.at(0).value, 12.);
+    scale_input(c, cutter, 0.5);
+    EXPECT_EQ(real(c, cutter), 6.);
+    EXPECT_EQ(std::get<std::string>(get_input(c, "decelerator.opening.stages[1].disreef")),
+              "{ time_from_line_stretch = 6 }");
+    const InputRow* row = find_input(cutter);
+    ASSERT_NE(row, nullptr);
+    EXPECT_EQ(row->dimension, Dimension::time);
+    // Not a row of the case file's list: read and written as the stage's disreef.
+    for (const InputRow& r : input_schema()) EXPECT_EQ(r.path.find("disreef."), std::string::npos);
+
+    const Case before = c;
+    std::string m = refusal([&] { set_input(c, cutter, "-1 s"); });
+    EXPECT_NE(m.find(cutter), std::string::npos) << m;
+    m = refusal(
+        [&] { set_input(c, "decelerator.opening.stages[1].disreef.altitude_below", "1000 ft"); });
+    EXPECT_NE(m.find("expected a stage with a disreef trigger altitude_below (stage 1's: { "
+                     "time_from_line_stretch = 6 })"),
+              std::string::npos)
+        << m;
+    m = refusal([&] { set_input(c, "decelerator.opening.stages[1].disreef.cutter", 1.0); });
+    EXPECT_NE(m.find("expected the path of an input"), std::string::npos) << m;
+    EXPECT_EQ(real(c, cutter), real(before, cutter));
+
+    // The run follows: the first disreef moves with the cutter time.
+    const auto first_disreef = [](const Case& k) {
+        const Model model = build_model(k, ModelOptions::for_set(EquationSet::manual));
+        SummaryRecorder summary(model);
+        RunOutputs o;
+        o.recorders = {&summary};
+        o.keep_blocks = false;
+        const RunResult r = run_case(model, 1, default_integrator(model.options), o);
+        for (const Event& e : r.events)
+            if (e.kind == EventKind::opening_stage && e.description.starts_with("disreef 1"))
+                return e.time;
+        return -1.;
+    };
+    const double t6 = first_disreef(c);
+    set_input(c, cutter, "8 s");
+    EXPECT_NEAR(first_disreef(c) - t6, 2., 1e-9);
 }
 
 TEST(OpeningSchema, AStudyOfAStageInputRunsAndStoresItsDrawnColumn) {

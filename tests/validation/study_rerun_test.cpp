@@ -161,6 +161,32 @@ TEST(StudyRerun, AnglesChoicesAndCorrelatedDrawsAreReproducedBitForBit) {
     for (const std::uint64_t index : {1u, 6u}) expect_rerun_reproduces(dir, study, index);
 }
 
+// Inflation by stages: a reefing cutter's time (a disreef trigger's value,
+// written back in its stage's disreef) and a stage's fill constant.
+TEST(StudyRerun, ACutterTimeAndAFillConstantAreReproducedBitForBit) {
+    StudyTempDir dir("paraload_study_rerun");
+    const std::string file = dir.file("reefed.toml");
+    {
+        std::ofstream(file) << slurp(examples + "reefed_main.toml") << R"(
+[dispersions."decelerator.opening.stages[1].disreef.time_from_line_stretch"]
+distribution = "normal"
+sigma = "0.5 s"
+[dispersions."decelerator.opening.stages[2].fill_constant"]
+apply = "relative"
+distribution = "uniform"
+lower = "-10 %"
+upper = "10 %"
+)";
+    }
+    const std::string study = dir.file("study.db");
+    ASSERT_EQ(run_paraload(dir, "disperse " + file + " -n 6 -q -o " + study).status, 0);
+    for (const std::uint64_t index : {2u, 5u}) expect_rerun_reproduces(dir, study, index);
+    EXPECT_NE(
+        slurp(dir.file("case2.toml"))
+            .find("# drawn for case 2: ", slurp(dir.file("case2.toml")).find("[[decelerator")),
+        std::string::npos);
+}
+
 TEST(StudyRerun, ARerunOfAShardsCaseMatchesTheWholeStudys) {
     StudyTempDir dir("paraload_study_rerun");
     const std::string shard = dir.file("shard.db");

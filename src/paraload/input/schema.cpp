@@ -3,10 +3,12 @@
 #include "paraload/input/input_error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace paraload {
 
@@ -625,8 +627,65 @@ const std::vector<const InputRow*>& deck_order() {
 
 namespace {
 
+// The first trigger of stage i that key K of disreef_trigger_keys() names,
+// or nullptr.
+DisreefTrigger* trigger_of(Case& c, std::size_t i, std::size_t key) {
+    const TriggerKey& k = disreef_trigger_keys()[key];
+    for (DisreefTrigger& t : c.decelerator.opening->stages[i].disreef)
+        if (trigger_key_of(t) == &k) return &t;
+    return nullptr;
+}
+template <std::size_t K>
+double& trigger_value(Case& c, std::size_t i) {
+    return trigger_of(c, i, K)->value;  // input_absent() has checked it is there
+}
+template <std::size_t... K>
+std::array<double& (*)(Case&, std::size_t), sizeof...(K)> trigger_values(
+    std::index_sequence<K...>) {
+    return {&trigger_value<K>...};
+}
+
+// A disreef trigger's value by path, `decelerator.opening.stages[k].disreef.
+// KEY` (the stage's first trigger of that key), so that a study or Python
+// can set a cutter time. Not rows of the schema's list: the triggers are
+// read, written and listed as the stage's `disreef` row.
+const std::vector<InputRow>& trigger_value_rows() {
+    static const std::vector<std::string> paths = [] {
+        std::vector<std::string> out;
+        for (const TriggerKey& k : disreef_trigger_keys())
+            out.push_back("decelerator.opening.stages[k].disreef." + std::string(k.key));
+        return out;
+    }();
+    static const std::vector<InputRow> rows = [] {
+        constexpr std::size_t n = 8;
+        const auto access = trigger_values(std::make_index_sequence<n>());
+        std::vector<InputRow> out;
+        for (std::size_t i = 0; i < n && i < disreef_trigger_keys().size(); ++i) {
+            const TriggerKey& k = disreef_trigger_keys()[i];
+            InputRow r{};
+            r.path = paths[i];
+            r.kind = InputKind::real;
+            r.dimension = k.dimension;
+            r.default_value = "none";
+            r.sign = k.low >= 0 ? Sign::non_negative : Sign::any;
+            r.low = k.low;
+            r.high = k.high;
+            r.range_reason = "the range of the trigger in a case file";
+            r.comment = "a disreef trigger's value";
+            r.doc = "the value of the stage's first disreef trigger of this key";
+            r.access.real_in = access[i];
+            r.table = &kOpeningStages;
+            out.push_back(r);
+        }
+        return out;
+    }();
+    return rows;
+}
+
 const InputRow* exact_row(std::string_view path) {
     for (const auto& r : input_schema())
+        if (r.path == path) return &r;
+    for (const auto& r : trigger_value_rows())
         if (r.path == path) return &r;
     return nullptr;
 }
@@ -677,7 +736,17 @@ std::string input_absent(const Case& c, const InputRow& row, std::size_t index) 
         return "expected a case with a [" + std::string(kOpening.path) +
                "] table (inflation by stages), found none";
     const std::size_t n = row.table->count(c);
-    if (index < n) return {};
+    if (index < n) {
+        for (std::size_t k = 0; k < trigger_value_rows().size(); ++k) {
+            if (&row != &trigger_value_rows()[k]) continue;
+            if (trigger_of(const_cast<Case&>(c), index, k) == nullptr)
+                return "expected a stage with a disreef trigger " +
+                       std::string(disreef_trigger_keys()[k].key) + " (stage " +
+                       std::to_string(index + 1) +
+                       "'s: " + disreef_text(c.decelerator.opening->stages[index].disreef) + ")";
+        }
+        return {};
+    }
     if (!row.table->repeated)
         return "expected a case with a [" + std::string(row.table->path) + "] table, found none";
     return "expected an entry of " + std::string(row.table->path) + " from 1 to " +

@@ -55,6 +55,14 @@ std::string drawn_note(const DispersedInput& in, double value, std::uint64_t ind
     return drawn + toml_number(value);
 }
 
+// The key an input's value is written under: a disreef trigger's value
+// (decelerator.opening.stages[k].disreef.KEY) in its stage's `disreef`.
+std::string written_under(const std::string& path) {
+    const std::string disreef = ".disreef.";
+    const auto at = path.find(disreef);
+    return at == std::string::npos ? path : path.substr(0, at + disreef.size() - 1);
+}
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
@@ -110,9 +118,10 @@ RerunCase rerun_case(const StudyInfo& info, const CaseRow& row, const std::strin
     if (d.correlation) notes.header.push_back("Some draws were correlated (a Gaussian copula).");
     for (std::size_t k = 0; k < d.inputs.size(); ++k) {
         const DispersedInput& in = d.inputs[k];
-        notes.inputs[in.path].push_back(drawn_note(in, row.inputs[k], row.case_index));
+        notes.inputs[written_under(in.path)].push_back(
+            drawn_note(in, row.inputs[k], row.case_index));
         for (const LinkedInput& l : in.also)
-            notes.inputs[l.path].push_back(
+            notes.inputs[written_under(l.path)].push_back(
                 "moved with " + in.path + " for case " + std::to_string(row.case_index) + ": " +
                 toml_number(linked_value(in, l, row.inputs[k])) +
                 (in.application == Application::factor ? " x the file's values" : " (SI)"));
