@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "heavy_opening_case.hpp"
 #include "paraload/dynamics/model.hpp"
 #include "paraload/inflation/inflation_schedule.hpp"
 #include "paraload/io/case/case_file.hpp"
@@ -73,15 +74,7 @@ std::vector<Step> steps_of(const std::string& text, const IntegratorSettings& se
 // not slow, tail first, one stage (n = 10, j = 2, C_o = 1.3, t_d = 0.5 s)
 // to 4 s, past the end of deflation.
 std::string infinite_mass_case(const std::string& opening_keys) {
-    std::string text = read_text(kExamples + "/reefed_main.toml");
-    text = replaced(text, "mass = \"6200 slug\"", "mass = \"1e7 kg\"");
-    text = replaced(text, "pitch_inertia = \"1.8e7 slug*ft^2\"", "pitch_inertia = \"1e12 kg*m^2\"");
-    const auto first = text.find("[[decelerator.opening.stages]]");
-    const auto full = text.find("[[decelerator.opening.stages]]              # full open");
-    text.erase(first, full - first);
-    text = replaced(text, "fill_constant = 12.77", "fill_constant = 10");
-    text = replaced(text, "growth_exponent = 1\noverinflation = 1",
-                    "growth_exponent = 2\noverinflation = 1.3\ndeflation_time = \"0.5 s\"");
+    std::string text = test::heavy_one_stage_case();
     text = replaced(text, "end_time = \"45 s\"", "end_time = \"4 s\"");
     // A stiff riser (and a damper near a third of critical): the decelerator
     // moves with the forebody instead of ringing on the sample's riser.

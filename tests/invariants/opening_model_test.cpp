@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "heavy_opening_case.hpp"
 #include "paraload/dynamics/model.hpp"
 #include "paraload/inflation/inflation_schedule.hpp"
 #include "paraload/io/case/case_file.hpp"
@@ -175,16 +176,7 @@ TEST(OpeningModel, DynamicPressureDisreefIsLocated) {
 // drag q S peaks at C_o q S_i at t_p, and S first reaches S_i at
 // t_f = n D0 sqrt(dlambda) / V0.
 TEST(OpeningModel, InfiniteMassReachesOverinflationAtTheFillTime) {
-    std::string text = read_text(kExamples + "/reefed_main.toml");
-    text = replaced(text, "mass = \"6200 slug\"", "mass = \"1e7 kg\"");
-    text = replaced(text, "pitch_inertia = \"1.8e7 slug*ft^2\"", "pitch_inertia = \"1e12 kg*m^2\"");
-    // One stage: cut the reefed stages off the front.
-    const auto first = text.find("[[decelerator.opening.stages]]");
-    const auto full = text.find("[[decelerator.opening.stages]]              # full open");
-    text.erase(first, full - first);
-    text = replaced(text, "fill_constant = 12.77", "fill_constant = 10");
-    text = replaced(text, "growth_exponent = 1\noverinflation = 1",
-                    "growth_exponent = 2\noverinflation = 1.3\ndeflation_time = \"0.5 s\"");
+    std::string text = test::heavy_one_stage_case();
     text = replaced(text, "end_time = \"45 s\"", "end_time = \"3.2 s\"");
     // Tail first along the path (alpha 180 deg): the heavy forebody cannot
     // turn, and the sample's 166 deg would have the riser pull from behind
