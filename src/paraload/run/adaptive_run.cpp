@@ -156,6 +156,7 @@ class AdaptiveRun {
     }
     void restart();
     double next_stop() const;
+    bool past_ground(const StateVector& x) const { return end_altitude_switching(rc_, x[1]) > 0; }
     long evaluations_so_far() const {
         const IntegratorStats& st = result_.stats;
         return st.step_evaluations + st.event_evaluations + st.peak_evaluations +
@@ -242,8 +243,8 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
     };
     // Z = HHH
     {
-        auto g = [&](const StateVector& x) { return rc_.end_altitude - x[1]; };
-        state_fn(g, Found::altitude, x0[1] < rc_.end_altitude, x1[1] < rc_.end_altitude);
+        auto g = [&](const StateVector& x) { return end_altitude_switching(rc_, x[1]); };
+        state_fn(g, Found::altitude, g(x0) > 0, g(x1) > 0);
     }
     if (rcs_active_) {
         // The reaction control's switches of its phase (control/reaction_control.hpp).
@@ -310,28 +311,13 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
     if (e0.tether.configuration != e1.tether.configuration) {
         const BridleConfiguration from = e0.tether.configuration;
         const BridleConfiguration to = e1.tether.configuration;
-        // The boundary is the pull angle at -SIG1 (leg LH2 going slack) or
-        // SIG2 (leg LH1): that angle's distance gives the magnitude, the
-        // configuration the side.
-        const bool side2 = from == BridleConfiguration::at_attach_point2 ||
-                           to == BridleConfiguration::at_attach_point2;
-        const bool side1 = from == BridleConfiguration::at_attach_point1 ||
-                           to == BridleConfiguration::at_attach_point1;
-        auto distance = [&](const Evaluation& e) {
-            const TetherSolution& w = e.tether;
-            if (side1 && side2) return 1.;
-            return side2 ? std::fabs(sector_limit2(w) - pull_off_angle(w))
-                         : std::fabs(pull_off_angle(w) + sector_limit1(w));
-        };
         auto g = [&](double t) {
             const Evaluation& e = probe_at(t);
-            const double d = std::max(distance(e), 1e-300);
-            if (fault_of(e)) return 1e-300;
-            return e.tether.configuration == from ? d : -d;
+            return fault_of(e) ? 1e-300 : bridle_switching(e, from, to);
         };
         consider(best, Found::bridle,
-                 locate_sign_change(g, t0, t1, std::max(distance(e0), 1e-300),
-                                    -std::max(distance(e1), 1e-300), tol));
+                 locate_sign_change(g, t0, t1, bridle_switching(e0, from, to),
+                                    bridle_switching(e1, from, to), tol));
     }
     return best;
 }
@@ -422,16 +408,7 @@ void AdaptiveRun<Stepper>::switch_reaction_control(ReactionControlSwitch w) {
 template <typename Stepper>
 bool AdaptiveRun<Stepper>::record_tether_events(const Evaluation& from, const Evaluation& to,
                                                 double t) {
-    bool changed = false;
-    if (riser_slack(from) != riser_slack(to)) {
-        result_.events.push_back(riser_event(t, riser_slack(to), true));
-        changed = true;
-    }
-    if (from.tether.configuration != to.tether.configuration) {
-        result_.events.push_back(bridle_event(t, to.tether.configuration, true));
-        changed = true;
-    }
-    return changed;
+    return tether_events(tether_mode(from), tether_mode(to), t, true, result_.events);
 }
 
 // From the accepted state just before a located riser or bridle event,
@@ -495,12 +472,7 @@ template <typename Stepper>
 void AdaptiveRun<Stepper>::finish(EndReason why) {
     print_due();
     result_.end_reason = why;
-    if (why == EndReason::end_altitude)
-        result_.events.push_back(
-            {t_, EventKind::end_altitude, "Z = HHH = " + fmt(rc_.end_altitude) + " m", true});
-    else
-        result_.events.push_back(
-            {t_, EventKind::end_time, "T = TTT = " + fmt(rc_.end_time) + " s", true});
+    result_.events.push_back(end_event(why, t_, rc_, true));
     add_block(t_, x_, e_, true);
     ended_ = true;
 }
@@ -578,8 +550,8 @@ void AdaptiveRun<Stepper>::run() {
     print_due();
     if (const char* f = fault_of(e_)) {
         fail(t_, e_.singular ? "singular-matrix" : "non-finite", f);
-    } else if (x_[1] < rc_.end_altitude || t_ >= rc_.end_time) {
-        finish(x_[1] < rc_.end_altitude ? EndReason::end_altitude : EndReason::end_time);
+    } else if (past_ground(x_) || t_ >= rc_.end_time) {
+        finish(past_ground(x_) ? EndReason::end_altitude : EndReason::end_time);
     }
     while (next_stop_index_ < stops_.size() && stops_[next_stop_index_].time <= t_)
         ++next_stop_index_;
@@ -757,7 +729,7 @@ void AdaptiveRun<Stepper>::run() {
         print_due();
         if (t_ >= rc_.end_time) {
             finish(EndReason::end_time);
-        } else if (x_[1] < rc_.end_altitude) {
+        } else if (past_ground(x_)) {
             finish(EndReason::end_altitude);
         }
     }

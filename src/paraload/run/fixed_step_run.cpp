@@ -192,8 +192,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
     bool final_block = false;
     // What the previous accepted state showed, for the events.
     bool have_previous = false;
-    bool was_slack = false;
-    BridleConfiguration was_configuration = BridleConfiguration::both_legs;
+    TetherMode was{};
     ReactionControlState was_rcs{};
     std::string bound;
     const long budget = evaluation_budget(settings);
@@ -209,20 +208,17 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
             }
             sink.step(ts, st, ev);
             // Events at step resolution: what this state shows that the last did not.
-            const bool slack = riser_slack(ev);
+            const TetherMode mode = tether_mode(ev);
             const ReactionControlState& rcs = seq.reaction_control();
             if (have_previous) {
-                if (slack != was_slack) result.events.push_back(riser_event(ts, slack, false));
-                if (ev.tether.configuration != was_configuration)
-                    result.events.push_back(bridle_event(ts, ev.tether.configuration, false));
+                tether_events(was, mode, ts, false, result.events);
                 if (auto ev_rc =
                         reaction_control_event(ts, was_rcs, rcs, m.input.reaction_control, false))
                     result.events.push_back(*ev_rc);
             }
             opening.apply_due(ts, st, ev, true, result.events, false);
             have_previous = true;
-            was_slack = slack;
-            was_configuration = ev.tether.configuration;
+            was = mode;
             was_rcs = rcs;
         }
         diag.check(ts, ev);
@@ -276,7 +272,7 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                                               " s; what was computed up to there is kept"});
             break;
         }
-        const bool ending = s.forebody.z < rc.end_altitude || t > rc.end_time;
+        const bool ending = end_altitude_switching(rc, s.forebody.z) > 0 || t > rc.end_time;
         seq.begin_step(t, s);
         bool print = first;
         if (!first && ++since_print >= every) {
@@ -287,16 +283,12 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
         first = false;
         if (faulted) break;
         if (ending) {
-            result.end_reason =
-                s.forebody.z < rc.end_altitude ? EndReason::end_altitude : EndReason::end_time;
+            result.end_reason = end_altitude_switching(rc, s.forebody.z) > 0
+                                    ? EndReason::end_altitude
+                                    : EndReason::end_time;
             final_block = true;
             observe(t, true);
-            if (result.end_reason == EndReason::end_altitude)
-                result.events.push_back({t, EventKind::end_altitude,
-                                         "Z < HHH = " + fmt(rc.end_altitude) + " m", false});
-            else
-                result.events.push_back(
-                    {t, EventKind::end_time, "T > TTT = " + fmt(rc.end_time) + " s", false});
+            result.events.push_back(end_event(result.end_reason, t, rc, false));
             break;
         }
         last_good = s;

@@ -1,6 +1,7 @@
 #include "paraload/run/run_events.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "paraload/run/run_diagnostics.hpp"
 
@@ -37,6 +38,53 @@ Event riser_event(double t, bool slack, bool located) {
 
 Event bridle_event(double t, BridleConfiguration to, bool located) {
     return {t, EventKind::bridle_configuration, configuration_text(to), located};
+}
+
+TetherMode tether_mode(const Evaluation& e) {
+    return {riser_slack(e), e.tether.configuration};
+}
+
+bool tether_events(const TetherMode& from, const TetherMode& to, double t, bool located,
+                   std::vector<Event>& events) {
+    bool changed = false;
+    if (from.riser_slack != to.riser_slack) {
+        events.push_back(riser_event(t, to.riser_slack, located));
+        changed = true;
+    }
+    if (from.configuration != to.configuration) {
+        events.push_back(bridle_event(t, to.configuration, located));
+        changed = true;
+    }
+    return changed;
+}
+
+double bridle_switching(const Evaluation& e, BridleConfiguration from, BridleConfiguration to) {
+    // The boundary is the pull angle at -SIG1 (leg LH2 going slack) or SIG2
+    // (leg LH1): that angle's distance gives the magnitude, the
+    // configuration the side.
+    const bool side2 = from == BridleConfiguration::at_attach_point2 ||
+                       to == BridleConfiguration::at_attach_point2;
+    const bool side1 = from == BridleConfiguration::at_attach_point1 ||
+                       to == BridleConfiguration::at_attach_point1;
+    const TetherSolution& w = e.tether;
+    const double distance = side1 && side2 ? 1.
+                            : side2        ? std::fabs(sector_limit2(w) - pull_off_angle(w))
+                                           : std::fabs(pull_off_angle(w) + sector_limit1(w));
+    const double d = std::max(distance, 1e-300);
+    return e.tether.configuration == from ? d : -d;
+}
+
+double end_altitude_switching(const RunControl& rc, double altitude) {
+    return rc.end_altitude - altitude;
+}
+
+Event end_event(EndReason why, double t, const RunControl& rc, bool located) {
+    if (why == EndReason::end_altitude)
+        return {t, EventKind::end_altitude,
+                std::string(located ? "Z = HHH = " : "Z < HHH = ") + fmt(rc.end_altitude) + " m",
+                located};
+    return {t, EventKind::end_time,
+            std::string(located ? "T = TTT = " : "T > TTT = ") + fmt(rc.end_time) + " s", located};
 }
 
 // The event a change of the reaction control's state is, if any.

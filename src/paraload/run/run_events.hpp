@@ -1,8 +1,10 @@
-// The events a run reports (integrate/events.hpp) and how each is told
-// apart: the riser's slack/taut switch, the bridle configuration, the
-// reaction control's phase, and the known times (table corners, TDTC)
-// that an adaptive run steps to and a fixed-step run reports as it passes
-// them. Shared by the fixed-step and the adaptive runs.
+// The events a run reports (integrate/events.hpp), each declared once with
+// its switching function and the Event it makes: the riser's slack/taut
+// switch, the bridle configuration, the reaction control's phase, the
+// ends (Z = HHH, T = TTT), and the known times (table corners, TDTC). Both
+// drivers use these declarations; they differ only in how they find the
+// instant: the adaptive run locates it on its dense output, the fixed-step
+// run reports the first step that shows it (`located` false).
 #pragma once
 
 #include <optional>
@@ -14,6 +16,7 @@
 #include "paraload/dynamics/equations_of_motion.hpp"
 #include "paraload/dynamics/model.hpp"
 #include "paraload/integrate/events.hpp"
+#include "paraload/run/run_result.hpp"
 
 namespace paraload::run_internal {
 
@@ -23,6 +26,28 @@ bool riser_slack(const Evaluation& e);
 
 Event riser_event(double t, bool slack, bool located);
 Event bridle_event(double t, BridleConfiguration to, bool located);
+
+// The tether's discrete state at an evaluation: what its events switch.
+struct TetherMode {
+    bool riser_slack = false;
+    BridleConfiguration configuration = BridleConfiguration::both_legs;
+};
+TetherMode tether_mode(const Evaluation& e);
+// The riser's and then the bridle's event from `from` to `to` at time t,
+// appended to `events`; whether there was any.
+bool tether_events(const TetherMode& from, const TetherMode& to, double t, bool located,
+                   std::vector<Event>& events);
+// The bridle's switching function for a change of configuration from
+// `from` to `to`: the distance of the pull angle PHI from the sector limit
+// crossed (-PHI1 or PHI2), positive while in `from`, never below 1e-300 in
+// magnitude. The riser's is riser_stretch().
+double bridle_switching(const Evaluation& e, BridleConfiguration from, BridleConfiguration to);
+
+// The run's end: the altitude's switching function HHH - Z (positive past
+// the ground), whether a state is past either end, and the end's Event
+// ("Z = HHH" located, "Z < HHH" at a step; "T = TTT", "T > TTT").
+double end_altitude_switching(const RunControl& rc, double altitude);
+Event end_event(EndReason why, double t, const RunControl& rc, bool located);
 // The event a change of the reaction control's state is, if any.
 std::optional<Event> reaction_control_event(double t, const ReactionControlState& from,
                                             const ReactionControlState& to,
