@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "paraload/study/case_runner.hpp"
@@ -85,18 +87,31 @@ TEST(DisperseCommand, ACaseFileWithoutDispersionsIsRefused) {
 TEST(DisperseCommand, AKilledStudyIsCompletedByTheSameCommand) {
     Folder dir;
     const std::string whole = dir / "whole.db", killed = dir / "killed.db";
-    const std::string args = " -n 2000 --threads 2 -q -o ";
+    const std::string args = " -n 600 --threads 2 -q -o ";
     ASSERT_EQ(run_paraload("disperse " + example + args + whole), 0);
-    // Killed with SIGKILL part of the way (wherever the kill lands, the
-    // second run must complete the study to the same table).
-    const std::string kill = "sh -c '" + std::string(PARALOAD_EXECUTABLE) + " disperse " + example +
-                             args + killed + " & p=$!; sleep 0.8; kill -9 $p; wait $p' 2>/dev/null";
-    std::system(kill.c_str());
+    // Killed with SIGKILL once its first batch (256 rows) is committed, so
+    // part way through whatever the build's speed (a sanitizer build runs a
+    // case a hundred times slower): the second run must complete the study
+    // to the same table.
+    const std::string command =
+        "exec " + std::string(PARALOAD_EXECUTABLE) + " disperse " + example + args + killed;
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    for (int i = 0; i < 60000 && committed_case_count(killed) == 0; ++i) usleep(5000);
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
     const std::uint64_t before = committed_case_count(killed);
+    EXPECT_GT(before, 0u);
+    EXPECT_LT(before, 600u);
     ASSERT_EQ(run_paraload("disperse " + example + args + killed), 0);
     const auto a = read_cases(whole), b = read_cases(killed);
-    ASSERT_EQ(a.size(), 2000u);
-    ASSERT_EQ(b.size(), 2000u);
+    ASSERT_EQ(a.size(), 600u);
+    ASSERT_EQ(b.size(), 600u);
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].identical(b[i])) << "case " << i;
     RecordProperty("committed_before_rerun", static_cast<int>(before));
 }
