@@ -181,8 +181,10 @@ void set_input(Case& c, std::string_view path, std::string_view text) {
         if (text != no && text != yes)
             refuse(entry_path(row, index),
                    "expected " + range_text(row) + ", found \"" + clip(text) + "\"");
+        // A bool, not the binding: clang 14 cannot capture a structured binding.
+        const bool on = text == yes;
         change_checked(
-            c, row, [&, i = index](Case& n) { row.access.flag_in(n, i) = text == yes; }, index);
+            c, row, [&, i = index](Case& n) { row.access.flag_in(n, i) = on; }, index);
         return;
     }
     if (row.kind == InputKind::triggers)
