@@ -141,8 +141,8 @@ TEST(OpeningCase, BadInputsAreRefusedWithLineAndKey) {
          "r.toml:line 61: decelerator.opening.mass_ratio: expected a key of decelerator.opening "
          "(nominal_diameter, initial_drag_area, pitch_inertia, projected_diameter_ratio, "
          "depth_ratio, apparent_mass_coefficient, include_enclosed_air, skirt_offset, "
-         "momentum_force, "
-         "stages)"},
+         "momentum_force, start, ejection_speed, initial_payout, brake_force, "
+         "line_mass_per_length, pack_drag_area, pilot_drag_area, extraction_time, stages)"},
         {"fill_constant = 12.77", "fill_constant = 12.77\nskipped = 1",
          "r.toml:line 81: decelerator.opening.stages[3].skipped: expected true or false, found "
          "the integer 1"},
@@ -160,6 +160,21 @@ TEST(OpeningCase, BadInputsAreRefusedWithLineAndKey) {
         {"include_enclosed_air = true", "include_enclosed_air = true\nskirt_offset = \"2 km\"",
          "r.toml:line 63: decelerator.opening.skirt_offset: expected a length in m, ft, in, km or "
          "mm (such as \"50 ft\") in [-1000, 1000] m, found 2000 m"},
+        // The deployment's keys: only from the pack's release.
+        {"include_enclosed_air = true", "include_enclosed_air = true\nbrake_force = \"500 lbf\"",
+         "r.toml:line 63: decelerator.opening.brake_force: expected no deployment input when the "
+         "run starts at line stretch (set start = \"pack_release\""},
+        {"include_enclosed_air = true", "include_enclosed_air = true\nstart = \"release\"",
+         "r.toml:line 63: decelerator.opening.start: expected \"line_stretch\" (the riser just "
+         "taut, the 1973 start) or \"pack_release\""},
+        {"include_enclosed_air = true",
+         "include_enclosed_air = true\nstart = \"pack_release\"\nline_mass_per_length = \"1 "
+         "kg\"",
+         "r.toml:line 64: decelerator.opening.line_mass_per_length: expected a mass per length in "
+         "kg/m, lbm/ft or slug/ft"},
+        {"include_enclosed_air = true",
+         "include_enclosed_air = true\nstart = \"pack_release\"\ninitial_payout = 0",
+         "r.toml:line 64: decelerator.opening.initial_payout: expected a length"},
     };
     for (const Bad& b : cases) {
         const std::string message = refusal(replaced(example(), b.from, b.to));

@@ -4,6 +4,7 @@
 
 #include "paraload/atmosphere/gravity.hpp"
 #include "paraload/dynamics/body_coupling.hpp"
+#include "paraload/dynamics/deployment_phase.hpp"
 #include "paraload/inflation/opening_inflation.hpp"
 #include "paraload/math/constants.hpp"
 #include "paraload/wind/gust.hpp"
@@ -63,7 +64,13 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
     // before it in the listing and so sees the previous call's APBAR.
     // (With the listing's SUSPEN, `s` aliases the state being moved.)
     const double apbar_before = call.memory->ends.APBAR;
-    solve_tether(m.tether, s, att, *call.memory, call.policy, call.movable, out.tether);
+    const bool deploying =
+        m.deployment && call.opening && call.opening->phase == OpeningPhase::deploying;
+    out.deployment = {};
+    if (deploying)
+        deployment_tether(m, s, att, decel_density, out);
+    else
+        solve_tether(m.tether, s, att, *call.memory, call.policy, call.movable, out.tether);
     const TetherSolution& w = out.tether;
     if (w.tension_out_of_table) out.out_of_range |= kTensionTable;
 
@@ -106,6 +113,7 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
         }
         out.opening_phase = static_cast<int>(call.opening->phase);
         out.opening_stage = call.opening->stage;
+        out.opening_line_stretch_time = call.opening->line_stretch_time;
         out.opening_stage_start =
             call.opening->phase == OpeningPhase::steady
                 ? call.opening->stage_start.time + call.opening->timing.end_time
@@ -131,6 +139,13 @@ void evaluate_with(const Model& m, double t, const State& s, const CallSetup& ca
         out.decel_coefficients, out.decelerator.dynamic_pressure, spi,
         o.decelerator_normal_force_in_x ? spi : 0.0, c.decelerator.reference_length,
         att.sin_decel_pitch, att.cos_decel_pitch, s.decelerator.pitch_rate, dp_rate_speed);
+
+    if (deploying) {
+        // The pack, and the forebody pulled by the paying-out line.
+        out.decel_mass = out.deployment.pack_mass;
+        deployment_accelerations(m, s, out);
+        return;
+    }
 
     // 8) MATRIX: the forebody, eq. 91
     const RiserArms arms = riser_arms(w.riser, riser_lever(att, w.ends));
@@ -193,10 +208,12 @@ FlightSample flight_sample(const State& state, const Evaluation& e) {
     f.airspeed = e.decelerator.airspeed;
     f.dynamic_pressure = e.decelerator.dynamic_pressure;
     f.tension = e.tether.tension;
+    f.payout_length = e.deployment.payout_length;
     return f;
 }
 
 OpeningState opening_start(const Model& m, double t, const State& s) {
+    if (m.deployment) return start_at_pack_release(*m.opening);
     const double pitch = s.decelerator.pitch;
     const AtmosphereSample air = air_at(m, s.decelerator.z);
     const FlightCondition fc = flight_condition(

@@ -10,6 +10,7 @@
 #include "paraload/aero/generalized_forces.hpp"
 #include "paraload/atmosphere/standard_atmosphere_1962.hpp"
 #include "paraload/control/reaction_control.hpp"
+#include "paraload/dynamics/deployment_phase.hpp"
 #include "paraload/dynamics/flight_condition.hpp"
 #include "paraload/dynamics/model.hpp"
 #include "paraload/dynamics/state.hpp"
@@ -49,13 +50,17 @@ struct Evaluation {
     // The opening's phase and stage the evaluation read (-1: none, the table).
     int opening_phase = -1;  // OpeningPhase as an int
     int opening_stage = -1;
-    double opening_stage_start = 0;  // [s], when that stage started
+    double opening_stage_start = 0;        // [s], when that stage started
+    double opening_line_stretch_time = 0;  // [s], once past line stretch
     // -dm_a/dt (V - V_gust) on the decelerator [N] (x, z; pitch unused):
     // decelerator.opening.momentum_force, else 0.
     BodyForces decel_air_momentum_force{};
     double decel_air_mass_rate = 0;  // dm_a/dt of the opening's shape [kg/s]; 0 under tables
     double decel_mass = 0;           // MP with added mass
     TetherSolution tether{};
+    // While the pack deploys (decelerator.opening.start = "pack_release"):
+    // the line's payout; the tether is then not solved (deployment_phase.hpp).
+    DeploymentSample deployment{};
     Attitudes attitudes{};
     bool singular = false;  // the forebody's mass matrix had no usable pivot
     unsigned out_of_range = 0;
@@ -88,7 +93,8 @@ void evaluate(const Model& m, double t, const State& state,
 FlightSample flight_sample(const State& state, const Evaluation& e);
 
 // The opening at the run's start: line stretch at t, the first stage
-// starting with the decelerator's airspeed in `state` (no evaluation made).
+// starting with the decelerator's airspeed in `state` (no evaluation made);
+// or, when the pack deploys (Model::deployment), the pack just released.
 OpeningState opening_start(const Model& m, double t, const State& state);
 
 }  // namespace paraload

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "paraload/dynamics/deployment_phase.hpp"
+
 namespace paraload {
 
 State initial_state(const Model& m) {
@@ -26,6 +28,7 @@ State initial_state(const Model& m) {
           bpbar * std::sin(d.pitch);
     d.z = f.z + abar * std::sin(f.pitch) + bbar * std::cos(f.pitch) - reach * std::sin(d.pitch) -
           bpbar * std::cos(d.pitch);
+    if (m.deployment) place_released_pack(m, s);
     return s;
 }
 

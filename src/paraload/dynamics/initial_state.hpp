@@ -1,6 +1,7 @@
 // The state at the start of a run: the forebody from the initial-conditions
 // cards; the decelerator on its own axis behind the forebody's confluence
-// point with the riser stretched 0.01 m (BRIDLE's last lines).
+// point with the riser stretched 0.01 m (BRIDLE's last lines), or, when the
+// pack deploys, the pack just released (dynamics/deployment_phase.hpp).
 #pragma once
 
 #include "paraload/dynamics/model.hpp"

@@ -5,8 +5,11 @@
 #include "paraload/input/validation.hpp"
 #include "paraload/tether/spring_law.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <string>
 
 namespace paraload {
 namespace {
@@ -23,6 +26,37 @@ void use_listing_degrees(Case& c) {
     for (AeroTables* t : {&c.forebody.aero, &c.decelerator.aero})
         for (Table2D* tab : {&t->axial, &t->normal, &t->moment, &t->damping_moment})
             for (double& a : tab->alpha) a *= f;
+}
+
+// The pack's deployment from the case's opening and the model's geometry;
+// throws InputError when the pack starts beyond line stretch.
+std::string metres(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+void add_deployment(Model& m) {
+    const OpeningModel& o = *m.input.decelerator.opening;
+    Deployment d;
+    d.canopy_mass = m.input.decelerator.mass;
+    d.line_mass_per_length = o.line_mass_per_length;
+    const double reach = m.suspension.APBAR + m.input.riser.length;
+    d.line_length = std::hypot(reach, m.suspension.BPBAR);
+    d.initial_payout = o.initial_payout;
+    d.ejection_speed = o.ejection_speed;
+    d.brake_force = o.brake_force;
+    d.pack_drag_area = o.pack_drag_area;
+    d.pilot_drag_area = o.pilot_drag_area;
+    if (!(d.initial_payout < d.line_length))
+        throw InputError(
+            {{m.input.origin.file, "", "decelerator.opening.initial_payout",
+              "expected less than the payout at line stretch, " + metres(d.line_length) +
+                  " m (the riser's length and the confluence point's distance "
+                  "from the decelerator's c.g.)"}});
+    m.opening->line_length = d.line_length;
+    m.deployment_pitch_offset = std::atan2(m.suspension.BPBAR, reach);
+    m.deployment = d;
 }
 
 }  // namespace
@@ -87,6 +121,8 @@ Model build_model(const Case& c, const ModelOptions& options) {
     t.k = m.k;
     t.unstretched = unstretched_bridle(b);
     m.reference = initial_tether_memory(t, m.bridle, m.suspension, m.kspkb);
+    if (m.opening) m.opening->extraction_time = c.decelerator.opening->extraction_time;
+    if (m.opening && c.decelerator.opening->starts_at_pack_release) add_deployment(m);
     m.forebody_tables_share_grid = tables_share_grid(m.input.forebody.aero);
     m.decelerator_tables_share_grid = tables_share_grid(m.input.decelerator.aero);
     return m;

@@ -8,6 +8,7 @@
 #include "paraload/case.hpp"
 #include "paraload/dynamics/initial_geometry_report.hpp"
 #include "paraload/inflation/canopy_air_mass.hpp"
+#include "paraload/inflation/deployment.hpp"
 #include "paraload/inflation/opening_phases.hpp"
 #include "paraload/model_options.hpp"
 #include "paraload/tether/bridle_geometry.hpp"
@@ -38,6 +39,15 @@ struct Model {
     // it runs.
     std::optional<OpeningSequence> opening;
     CanopyShape opening_shape;
+    // The pack's deployment to line stretch (decelerator.opening.start =
+    // "pack_release"; dynamics/deployment_phase.hpp): the canopy's mass is
+    // the decelerator's, the payout to line stretch the riser's length plus
+    // the confluence point's distance from the decelerator's c.g.
+    std::optional<Deployment> deployment;
+    // The decelerator's pitch less the line's angle at line stretch: the
+    // confluence point's angle off the decelerator's axis, atan2(BPBAR,
+    // APBAR + LTR) [rad].
+    double deployment_pitch_offset = 0;
 };
 
 // Throws InputError (the problems of validate_case()) for a case that would

@@ -61,6 +61,12 @@ OpeningState start_at_line_stretch(const OpeningSequence& seq, double t,
     return s;
 }
 
+OpeningState start_at_pack_release(const OpeningSequence&) {
+    OpeningState s;
+    s.phase = OpeningPhase::deploying;
+    return s;
+}
+
 std::vector<OpeningEvent> armed_events(const OpeningSequence& seq, const OpeningState& state) {
     std::vector<OpeningEvent> out;
     const double t_ls = state.line_stretch_time;

@@ -58,9 +58,13 @@ struct OpeningEvent {
     bool time_only = false;  // the switching function reads only t: step to it exactly
 };
 
-// The state at the 1973 start: the riser stretched, the first stage starting.
+// The state at the 1973 start: the riser stretched, the first stage
+// starting (the extraction time is a deployment's).
 OpeningState start_at_line_stretch(const OpeningSequence& sequence, double t,
                                    const FlightSample& sample);
+
+// The pack just released: deploying to line stretch.
+OpeningState start_at_pack_release(const OpeningSequence& sequence);
 
 // The events armed in `state`'s phase. They refer to `sequence`, which must
 // outlive them.

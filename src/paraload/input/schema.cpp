@@ -334,6 +334,46 @@ const std::vector<InputRow>& input_schema() {
          "the air's momentum force",
          "whether the force -dm_a/dt V_air of bringing the air up to speed acts on the decelerator (not with [decelerator.inflation])",
          "", opening_flag<&OpeningModel::momentum_force>()}, kOpening),
+        in_table({"decelerator.opening.start", K::flag, D::dimensionless, "", {}, "\"line_stretch\"", S::any, 0, 0,
+         "\"line_stretch\" (the riser just taut, the 1973 start) or \"pack_release\" (the pack leaves the forebody)",
+         "the run starts at line stretch or at the pack's release",
+         "`\"line_stretch\"`: the run starts with the riser just taut (the 1973 start); `\"pack_release\"`: the pack leaves the forebody at the run's start and the riser and lines pay out to line stretch (docs/inflation.md §5)",
+         "", opening_flag<&OpeningModel::starts_at_pack_release>()}, kOpening, "line_stretch|pack_release"),
+        in_table({"decelerator.opening.ejection_speed", K::real, D::speed, "", {}, "0", S::non_negative, 0, 300,
+         "at most 300 m/s (a mortar's)",
+         "pack's speed from the forebody at release",
+         "the pack's speed away from the attach point at release, along the decelerator's initial pitch (`start = \"pack_release\"`)",
+         "", opening_real<&OpeningModel::ejection_speed>()}, kOpening),
+        in_table({"decelerator.opening.initial_payout", K::real, D::length, "", {}, "1", S::positive, 0, 1000,
+         "more than 0 and at most 1 km",
+         "attach point to pack at release",
+         "distance from the riser's attach point to the pack at release (`start = \"pack_release\"`; less than the riser and lines)",
+         "", opening_real<&OpeningModel::initial_payout>()}, kOpening),
+        in_table({"decelerator.opening.brake_force", K::real, D::force, "", {}, "0", S::non_negative, 0, 1e+7,
+         "at most 1e7 N",
+         "force resisting the payout",
+         "F_b: the force resisting the payout (line ties, bag friction) while the lines pay out (`start = \"pack_release\"`)",
+         "", opening_real<&OpeningModel::brake_force>()}, kOpening),
+        in_table({"decelerator.opening.line_mass_per_length", K::real, D::mass_per_length, "", {}, "0", S::non_negative, 0, 100,
+         "at most 100 kg/m",
+         "riser and lines, mass per length",
+         "μ: the riser's and suspension lines' mass per length, in the pack until paid out (`start = \"pack_release\"`)",
+         "", opening_real<&OpeningModel::line_mass_per_length>()}, kOpening),
+        in_table({"decelerator.opening.pack_drag_area", K::real, D::area, "", {}, "0", S::non_negative, 0, 1000,
+         "at most 1000 m²",
+         "drag area of the pack",
+         "drag area C_D S of the pack while it deploys (`start = \"pack_release\"`)",
+         "", opening_real<&OpeningModel::pack_drag_area>()}, kOpening),
+        in_table({"decelerator.opening.pilot_drag_area", K::real, D::area, "", {}, "0", S::non_negative, 0, 1000,
+         "at most 1000 m²",
+         "drag area of a pilot chute on the pack",
+         "drag area C_D S of a pilot chute pulling the pack (0: none; `start = \"pack_release\"`)",
+         "", opening_real<&OpeningModel::pilot_drag_area>()}, kOpening),
+        in_table({"decelerator.opening.extraction_time", K::real, D::time, "", {}, "0", S::non_negative, 0, 100,
+         "at most 100 s",
+         "line stretch to the first stage (bag strip)",
+         "time from line stretch to the first stage's start (the canopy leaving the bag), during which the drag area is `initial_drag_area` (`start = \"pack_release\"`)",
+         "", opening_real<&OpeningModel::extraction_time>()}, kOpening),
         in_table({"decelerator.opening.stages[k].drag_area", K::real, D::area, "", {}, "required", S::positive, 0, 100000,
          "at most 1e5 m² (a canopy 350 m across)",
          "steady drag area of the stage",
@@ -767,6 +807,12 @@ const InputTable& opening_table() {
 const InputTable& opening_stage_table() {
     return kOpeningStages;
 }
+const std::vector<std::string_view>& pack_release_keys() {
+    static const std::vector<std::string_view> keys = {
+        "ejection_speed", "initial_payout",  "brake_force",    "line_mass_per_length",
+        "pack_drag_area", "pilot_drag_area", "extraction_time"};
+    return keys;
+}
 
 std::string entry_path(const InputRow& row, std::size_t index) {
     if (row.table == nullptr || !row.table->repeated) return std::string(row.path);
@@ -929,7 +975,9 @@ std::string schema_markdown() {
         {"`decelerator.opening`: inflation by stages (optional; docs/inflation.md)",
          {"decelerator.opening", "decelerator.opening.stages[k]"},
          "Given, it replaces the inflation table in the dynamics, from line stretch at "
-         "`run.start_time`; the table is then optional. `stages` is an array of tables "
+         "`run.start_time`, or from the pack's release there (`start = \"pack_release\"`: the "
+         "deployment's keys, refused otherwise); the table is then optional. `stages` is an array "
+         "of tables "
          "(`[[decelerator.opening.stages]]`, the last full open); an input of stage k is named "
          "`decelerator.opening.stages[k].KEY`, stages from 1 "
          "(`decelerator.opening.stages[2].fill_constant`), in messages, in `[dispersions]` and "

@@ -34,7 +34,8 @@ const std::vector<Spelling>& spellings() {
         {"deg/s", 20},    {"kg*m2", 21},    {"slug*ft2", 22},   {"m2", 23},     {"ft2", 24},
         {"N*m", 25},      {"lbf*ft", 26},   {"ft*lbf", 26},     {"m*N", 25},    {"s*N/m", 15},
         {"s*lbf/ft", 16}, {"km", 27},       {"mm", 28},         {"min", 29},    {"ms", 30},
-        {"km/h", 31},     {"\xC2\xB0", 18}, {"\xC2\xB0/s", 20},
+        {"km/h", 31},     {"\xC2\xB0", 18}, {"\xC2\xB0/s", 20}, {"kg/m", 32},   {"lbm/ft", 33},
+        {"slug/ft", 34},
     };
     return s;
 }
@@ -113,6 +114,8 @@ std::string example(Dimension d) {
             return "133 ft²";
         case Dimension::torque:
             return "1000 lbf·ft";
+        case Dimension::mass_per_length:
+            return "0.02 slug/ft";
     }
     return {};
 }
@@ -163,6 +166,9 @@ const std::vector<Unit>& units() {
         {"min", Dimension::time, 60.0},
         {"ms", Dimension::time, 0.001},
         {"km/h", Dimension::speed, 1000.0 / 3600.0},
+        {"kg/m", Dimension::mass_per_length, 1.0},
+        {"lbm/ft", Dimension::mass_per_length, kPoundMass / kFoot},
+        {"slug/ft", Dimension::mass_per_length, kSlug / kFoot},
     };
     return u;
 }
@@ -195,6 +201,8 @@ std::string_view dimension_name(Dimension d) {
             return "an area";
         case Dimension::torque:
             return "a torque";
+        case Dimension::mass_per_length:
+            return "a mass per length";
     }
     return {};
 }

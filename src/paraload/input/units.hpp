@@ -23,18 +23,19 @@ namespace paraload {
 
 enum class Dimension {
     dimensionless,
-    length,        // m
-    time,          // s
-    speed,         // m/s
-    mass,          // kg
-    force,         // N
-    stiffness,     // N/m
-    damping,       // N·s/m
-    angle,         // rad
-    angular_rate,  // rad/s
-    inertia,       // kg·m²
-    area,          // m²
-    torque,        // N·m
+    length,           // m
+    time,             // s
+    speed,            // m/s
+    mass,             // kg
+    force,            // N
+    stiffness,        // N/m
+    damping,          // N·s/m
+    angle,            // rad
+    angular_rate,     // rad/s
+    inertia,          // kg·m²
+    area,             // m²
+    torque,           // N·m
+    mass_per_length,  // kg/m
 };
 
 struct Unit {

@@ -39,9 +39,10 @@ void OpeningEvents::start(double t, const State& s, std::vector<Event>& events, 
     state_ = opening_start(m_, t, s);
     start_sample_.altitude = s.decelerator.z;
     start_sample_.airspeed = state_->stage_start.airspeed;
-    events.push_back({t, EventKind::opening_stage,
-                      "line stretch at the run's start" + stage_text(*m_.opening, *state_),
-                      located});
+    const char* what = state_->phase == OpeningPhase::deploying ? "pack released at the run's start"
+                                                                : "line stretch at the run's start";
+    events.push_back(
+        {t, EventKind::opening_stage, what + stage_text(*m_.opening, *state_), located});
     arm(t, s, nullptr, events, located);
 }
 

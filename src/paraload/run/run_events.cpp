@@ -7,6 +7,9 @@
 
 namespace paraload::run_internal {
 double riser_stretch(const Evaluation& e) {
+    // While the pack deploys the riser is paying out, not in the model: its
+    // end is the opening's line-stretch event, not a sign change here.
+    if (e.deployment.active) return -1.;
     return e.tether.riser.LT - e.tether.unstretched_length;
 }
 bool riser_slack(const Evaluation& e) {

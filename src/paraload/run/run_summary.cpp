@@ -73,22 +73,32 @@ void SummaryRecorder::on_step(double t, const State& s, const Evaluation& e) {
     if (e.opening_phase >= 0) {
         // A new phase at the first state that reads it; its start is the
         // event's own time.
-        const bool steady = e.opening_phase == static_cast<int>(OpeningPhase::steady);
-        const int key = steady ? -2 : e.opening_stage;
+        const auto phase = static_cast<OpeningPhase>(e.opening_phase);
+        const bool steady = phase == OpeningPhase::steady;
+        const int key = steady                                ? -2
+                        : phase == OpeningPhase::deploying    ? -3
+                        : phase == OpeningPhase::line_stretch ? -4
+                                                              : e.opening_stage;
         if (partial_.phases.empty() || phase_key_ != key) {
             phase_key_ = key;
             const bool last =
                 model_.opening &&
                 e.opening_stage + 1 == static_cast<int>(model_.opening->canopy.stages.size());
-            partial_.phases.push_back({steady ? "steady"
-                                       : last
-                                           ? "full open"
-                                           : "reefed stage " + std::to_string(e.opening_stage + 1),
-                                       e.opening_stage_start,
-                                       {},
-                                       {},
-                                       {}});
+            std::string name = steady ? "steady"
+                               : last ? "full open"
+                                      : "reefed stage " + std::to_string(e.opening_stage + 1);
+            double start = e.opening_stage_start;
+            if (key == -3 || key == -4) {
+                name = key == -3 ? "deploying" : "extraction";
+                start = t;
+            }
+            partial_.phases.push_back({name, start, {}, {}, {}});
         }
+        // The snatch: from the first state past line stretch.
+        if (deploying_ && phase != OpeningPhase::deploying)
+            snatch_.start(e.opening_line_stretch_time);
+        deploying_ = phase == OpeningPhase::deploying;
+        snatch_.observe(t, e.tether.tension);
         PhaseSummary& p = partial_.phases.back();
         update(p.tension, e.tether.tension, t);
         update(p.axial_load, (a.forebody.x * att.cos_pitch + a.forebody.z * att.sin_pitch) / g, t);
@@ -211,6 +221,8 @@ RunSummary SummaryRecorder::finish(const RunResult& result, double wall_time_s) 
     out.wall_time = wall_time_s;
     out.diagnostics = result.diagnostics;
     out.events = result.events;
+    if (snatch_.started())
+        out.snatch = {true, snatch_.line_stretch_time(), snatch_.peak(), snatch_.time()};
     return out;
 }
 

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "paraload/dynamics/model.hpp"
+#include "paraload/inflation/deployment.hpp"
 #include "paraload/run/recorder.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_result.hpp"
@@ -71,6 +72,15 @@ struct PhaseSummary {
     Peak tension;           // TENS [N]
     Peak axial_load;        // NA [g], forebody
     Peak decel_axial_load;  // NAP [g]
+};
+
+// The snatch (decelerator.opening.start = "pack_release"): the riser
+// tension's first peak after line stretch, over the accepted states.
+struct SnatchSummary {
+    bool present = false;          // the pack deployed and reached line stretch
+    double line_stretch_time = 0;  // [s]
+    double peak_tension = 0;       // [N]
+    double peak_time = 0;          // [s]
 };
 
 struct RunSummary {
@@ -119,6 +129,7 @@ struct RunSummary {
     std::vector<Diagnostic> diagnostics;
     std::vector<Event> events;         // RunResult::events, in time order
     std::vector<PhaseSummary> phases;  // empty under the table model
+    SnatchSummary snatch;
 };
 
 class SummaryRecorder : public Recorder {
@@ -145,7 +156,11 @@ class SummaryRecorder : public Recorder {
     RunSummary partial_;
     long observed_ = 0;
     bool bridle_open_ = false, riser_open_ = false;
-    int phase_key_ = -1;  // the opening's stage of the current phase (-2: steady)
+    // The opening's stage of the current phase (-2 steady, -3 deploying,
+    // -4 line stretch to the first stage).
+    int phase_key_ = -1;
+    SnatchLoad snatch_;
+    bool deploying_ = false;  // the last state was the pack's deployment
     double last_time_ = 0;
     bool have_last_finite_ = false;
     double last_finite_time_ = 0, last_finite_altitude_ = 0, last_finite_range_ = 0;

@@ -1019,6 +1019,16 @@ class RunReader {
                 related = false;
             }
         }
+        if (!o.starts_at_pack_release) {
+            // The deployment's inputs act only from the pack's release.
+            for (const std::string_view key : pack_release_keys())
+                if (const toml::node* n = t.get(key)) {
+                    add(line_of(*n), at + "." + std::string(key),
+                        "expected no deployment input when the run starts at line stretch "
+                        "(set start = \"pack_release\" for the pack's deployment), found one");
+                    related = false;
+                }
+        }
         if (!related) return false;
         for (const OpeningProblem& p : check_opening_input(o)) {
             related = false;

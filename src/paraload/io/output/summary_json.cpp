@@ -99,6 +99,12 @@ Json run_json(const RunSummary& s) {
         }
         j["phases"] = std::move(phases);
     }
+    if (s.snatch.present) {
+        // The pack deployed: the snatch load at line stretch.
+        j["snatch"] = {{"line_stretch_time_s", number(s.snatch.line_stretch_time)},
+                       {"peak_tension_N", number(s.snatch.peak_tension)},
+                       {"peak_tension_time_s", number(s.snatch.peak_time)}};
+    }
     return j;
 }
 
@@ -198,6 +204,10 @@ void print_summary(std::ostream& out, const RunSummary& s) {
             format("  ended by %s at T = %.3f s, altitude %.1f m, range %.1f m\n",
                    end_text(s.end_reason, end_located(s)), s.end_time, s.end_altitude, s.end_range);
     text += "  peak riser tension     " + peak_text(s.tension, "%.1f", "N") + "\n";
+    if (s.snatch.present)
+        text +=
+            format("  snatch load            %.1f N at T = %.3f s (line stretch at T = %.3f s)\n",
+                   s.snatch.peak_tension, s.snatch.peak_time, s.snatch.line_stretch_time);
     text += "  forebody    axial g    " + peak_text(s.axial_load, "%+.3f", "g") + ";  normal g " +
             peak_text(s.normal_load, "%+.3f", "g") + "\n";
     text += "  decelerator axial g    " + peak_text(s.decel_axial_load, "%+.3f", "g") +
