@@ -32,6 +32,7 @@
 #include "paraload/run/plan.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_summary.hpp"
+#include "paraload/run/sequence.hpp"
 
 namespace paraload::app {
 namespace {
@@ -41,6 +42,7 @@ struct Job {
     std::vector<CaseRun> runs;
     CaseOutputs outputs;
     std::optional<FileIdentity> input;  // the file read, to refuse writing over it
+    std::vector<std::string> sequence;  // the runs are these phases (run/sequence.hpp)
 };
 
 bool has_extension(const std::string& path, const char* ext) {
@@ -60,9 +62,9 @@ std::vector<CaseRun> runs_of(const Deck& deck) {
 Job job_of_text(const std::string& text, const std::string& name, bool case_file) {
     if (case_file) {
         CaseFile f = parse_case_toml(text, name);
-        return {name, std::move(f.runs), f.outputs, {}};
+        return {name, std::move(f.runs), f.outputs, {}, std::move(f.sequence)};
     }
-    return {name, runs_of(parse_deck(text, name)), {}, {}};
+    return {name, runs_of(parse_deck(text, name)), {}, {}, {}};
 }
 
 // A case file by its extension (.toml, any case) or, when the extension is
@@ -74,6 +76,7 @@ Job read_job(const RunArgs& a) {
                      "sample deck (examples/sample.deck)\n";
         return {"examples/sample.deck",
                 runs_of(parse_deck(kDefaultDeck, "examples/sample.deck")),
+                {},
                 {},
                 {}};
     }
@@ -87,14 +90,14 @@ Job read_job(const RunArgs& a) {
     Job job;
     if (has_extension(a.input, ".toml")) {
         CaseFile f = read_case_file(a.input);
-        job = {a.input, std::move(f.runs), f.outputs, {}};
+        job = {a.input, std::move(f.runs), f.outputs, {}, std::move(f.sequence)};
     } else if (has_extension(a.input, ".deck")) {
-        job = {a.input, runs_of(read_deck_file(a.input)), {}, {}};
+        job = {a.input, runs_of(read_deck_file(a.input)), {}, {}, {}};
     } else {
         std::string why;
         const auto text = read_input_file(a.input, why);
         if (!text) {
-            job = {a.input, runs_of(read_deck_file(a.input)), {}, {}};  // throws, saying why
+            job = {a.input, runs_of(read_deck_file(a.input)), {}, {}, {}};  // throws, saying why
         } else {
             job = job_of_text(*text, a.input, looks_like_toml(*text));
         }
@@ -174,6 +177,7 @@ struct RunOutcome {
     bool interrupted = false;  // stopped by SIGINT/SIGTERM
     double end_time = 0;       // [s], where it stopped
     std::optional<PlotData> plot;
+    EndStateRecorder end_state;  // where a sequence's next phase starts
 };
 
 // The driver marks a warning that voids the results; RK4 past its
@@ -223,14 +227,15 @@ void print_stats(std::ostream& out, int run, const RunResult& r) {
 // and the listing streamed into their files as the rows are made; every
 // printed block kept only when asked (the plots need them).
 RunResult run_recorded(const Model& model, int run_number, const IntegratorSettings& integrator,
-                       SummaryRecorder& summary, Progress& progress, std::ostream* csv,
-                       std::ostream* listing, bool keep_blocks) {
+                       SummaryRecorder& summary, EndStateRecorder& end_state, Progress& progress,
+                       std::ostream* csv, std::ostream* listing, bool keep_blocks) {
     const StepObserver observer = progress.observer();
     std::optional<CsvRecorder> csv_rows;
     std::optional<ListingRecorder> listing_pages;
     RunOutputs outputs;
     outputs.observer = &observer;
     outputs.recorders.push_back(&summary);
+    outputs.recorders.push_back(&end_state);
     if (csv) outputs.recorders.push_back(&csv_rows.emplace(model, *csv, run_number));
     if (listing) outputs.recorders.push_back(&listing_pages.emplace(model, *listing));
     outputs.keep_blocks = keep_blocks;
@@ -253,9 +258,10 @@ RunOutcome run_one(const Job& job, const CaseRun& run, int run_number, const Run
     // Every printed block is kept only when the plots need it; otherwise the
     // run's memory does not grow with its length (the listing streams).
     const bool keep_blocks = !plan.outputs.plots.empty();
-    const RunResult result = run_recorded(
-        model, run_number, integrator, recorder, progress, out.csv ? &out.csv->stream() : nullptr,
-        out.listing ? &out.listing->stream() : nullptr, keep_blocks);
+    const RunResult result =
+        run_recorded(model, run_number, integrator, recorder, outcome.end_state, progress,
+                     out.csv ? &out.csv->stream() : nullptr,
+                     out.listing ? &out.listing->stream() : nullptr, keep_blocks);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.finish();
@@ -304,6 +310,7 @@ int run_command(const RunArgs& a) {
     Progress progress(std::cerr);
     std::vector<RunOutcome> outcomes;
     bool interrupted = false;
+    bool sequence_cut = false;  // a phase did not release: the later ones did not run
     double interrupted_at = 0;
     try {
         if (out.csv) write_csv_header(out.csv->stream());
@@ -313,8 +320,26 @@ int run_command(const RunArgs& a) {
                 interrupted = true;
                 break;
             }
+            // A sequence's phase starts where the one before released its
+            // decelerator; if it did not, the flight ends there.
+            CaseRun run = job.runs[i];
+            if (!job.sequence.empty() && i > 0) {
+                const RunOutcome& before = outcomes.back();
+                if (before.internal || before.failed || before.interrupted ||
+                    before.summary.end_reason != EndReason::released || !before.end_state.seen()) {
+                    std::cerr << job.name << ": phase \"" << job.sequence[i]
+                              << "\" not run: phase \"" << job.sequence[i - 1]
+                              << "\" did not release its decelerator (it ended by "
+                              << end_reason_name(before.summary.end_reason)
+                              << " at T = " << before.end_time << " s)\n";
+                    sequence_cut = true;
+                    break;
+                }
+                run.input = next_phase_case(run.input, before.end_state.time(),
+                                            before.end_state.state().forebody);
+            }
             try {
-                outcomes.push_back(run_one(job, job.runs[i], number, plans[i], out, progress, a));
+                outcomes.push_back(run_one(job, run, number, plans[i], out, progress, a));
             } catch (const OutputError&) {
                 throw;
             } catch (const std::exception& e) {
@@ -326,7 +351,7 @@ int run_command(const RunArgs& a) {
                 broken.failed = broken.internal = true;
                 outcomes.push_back(std::move(broken));
             }
-            if (outcomes.back().failed && job.runs.size() > 1)
+            if (outcomes.back().failed && job.runs.size() > 1 && job.sequence.empty())
                 std::cerr << job.name << ": run " << number << " of " << job.runs.size()
                           << " failed; the other runs go on\n";
             if (outcomes.back().interrupted) {
@@ -343,8 +368,9 @@ int run_command(const RunArgs& a) {
             const bool same = std::all_of(
                 outcomes.begin(), outcomes.end(),
                 [&](const RunOutcome& o) { return o.equations == outcomes[0].equations; });
-            write_summary_json(out.summary->stream(), summaries,
-                               {job.name, same && !outcomes.empty() ? outcomes[0].equations : ""});
+            write_summary_json(
+                out.summary->stream(), summaries,
+                {job.name, same && !outcomes.empty() ? outcomes[0].equations : "", job.sequence});
         }
     } catch (const OutputError&) {
         progress.finish();
@@ -360,7 +386,8 @@ int run_command(const RunArgs& a) {
                                       [](const RunOutcome& o) { return o.internal; });
     // Complete unless a signal stopped the command or no run finished: a
     // batch's failed run is in the outputs as far as it went.
-    if (interrupted || failed == outcomes.size()) {
+    // A sequence cut short is not the flight asked for: kept, not committed.
+    if (interrupted || failed == outcomes.size() || sequence_cut) {
         std::vector<std::string> kept;
         for (OutputFile* f : out.all()) kept.push_back(f->keep_partial());
         if (!kept.empty())
@@ -368,6 +395,10 @@ int run_command(const RunArgs& a) {
                                       : "incomplete output left in ")
                       << joined(kept) << '\n';
         if (interrupted) return interrupted_status();
+        if (sequence_cut) {
+            std::cerr << job.name << ": the sequence stopped before its last phase\n";
+            return internal ? kExitInternal : kExitNumericalFailure;
+        }
         return internal ? kExitInternal : kExitNumericalFailure;
     }
     for (OutputFile* f : out.all()) f->commit();

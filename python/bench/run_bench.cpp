@@ -38,7 +38,7 @@ int main(int argc, char** argv) try {
         const RunResult result = run_case(model, 1, p.integrator, outputs);
         std::ostringstream json;
         const RunSummary s = summary.finish(result, 0);
-        write_summary_json(json, {s}, {argv[1], "1973"});
+        write_summary_json(json, {s}, {argv[1], "1973", {}});
         peak = s.tension.magnitude;
         times.push_back(
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

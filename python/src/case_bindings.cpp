@@ -34,6 +34,15 @@ std::vector<PyCase> cases_of(const Deck& deck) {
 }
 
 std::vector<PyCase> cases_of(const CaseFile& f) {
+    // A sequence's later phases start where the one before ended: only the
+    // command chains them (run/sequence.hpp).
+    if (!f.sequence.empty())
+        throw InputError({{f.file,
+                           {},
+                           "sequence",
+                           "expected a case file of independent runs, found a sequence of "
+                           "phases (run it with `paraload run`; its phases' cases load one "
+                           "by one from files of their own)"}});
     std::vector<PyCase> cases;
     for (const CaseRun& r : f.runs) cases.push_back({r, f.file});
     return cases;

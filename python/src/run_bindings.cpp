@@ -88,7 +88,7 @@ RunOut run_released(const PyCase& c, const RunArgs& a) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ostringstream json;
     write_summary_json(json, {summary.finish(result, wall)},
-                       {c.file, std::string(equation_set_name(model.options.equations))});
+                       {c.file, std::string(equation_set_name(model.options.equations)), {}});
     out.summary_json = json.str();
     out.listing = listing.str();
     for (const Diagnostic& d : result.diagnostics) {

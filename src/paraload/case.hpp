@@ -102,13 +102,16 @@ struct OpeningModel {
     // just taut (the 1973 start), or at the pack's release from the
     // forebody, the riser and lines paying out to line stretch.
     bool starts_at_pack_release = false;
-    double ejection_speed = 0;         // pack from the attach point at release [m/s]
-    double initial_payout = 1;         // attach point to pack at release [m]
-    double brake_force = 0;            // resisting the payout (ties, bag friction) [N]
-    double line_mass_per_length = 0;   // riser and suspension lines [kg/m]
-    double pack_drag_area = 0;         // of the pack [m^2]
-    double pilot_drag_area = 0;        // of a pilot chute pulling the pack [m^2]
-    double extraction_time = 0;        // line stretch to the first stage (bag strip) [s]
+    double ejection_speed = 0;        // pack from the attach point at release [m/s]
+    double initial_payout = 1;        // attach point to pack at release [m]
+    double brake_force = 0;           // resisting the payout (ties, bag friction) [N]
+    double line_mass_per_length = 0;  // riser and suspension lines [kg/m]
+    double pack_drag_area = 0;        // of the pack [m^2]
+    double pilot_drag_area = 0;       // of a pilot chute pulling the pack [m^2]
+    double extraction_time = 0;       // line stretch to the first stage (bag strip) [s]
+    // Any ends the run: the decelerator is released (cut away) once it has
+    // started to inflate; a sequence's next phase starts there.
+    std::vector<DisreefTrigger> release;
     std::vector<OpeningStage> stages;  // the last is full open
 };
 

@@ -142,7 +142,8 @@ TEST(OpeningCase, BadInputsAreRefusedWithLineAndKey) {
          "(nominal_diameter, initial_drag_area, pitch_inertia, projected_diameter_ratio, "
          "depth_ratio, apparent_mass_coefficient, include_enclosed_air, skirt_offset, "
          "momentum_force, start, ejection_speed, initial_payout, brake_force, "
-         "line_mass_per_length, pack_drag_area, pilot_drag_area, extraction_time, stages)"},
+         "line_mass_per_length, pack_drag_area, pilot_drag_area, extraction_time, release, "
+         "stages)"},
         {"fill_constant = 12.77", "fill_constant = 12.77\nskipped = 1",
          "r.toml:line 81: decelerator.opening.stages[3].skipped: expected true or false, found "
          "the integer 1"},

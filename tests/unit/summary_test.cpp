@@ -232,7 +232,7 @@ TEST(Summary, NumericalFailureEndsAtTheLastFiniteState) {
     EXPECT_EQ(sum.end_range, 42.5);
     EXPECT_EQ(sum.failure_time, 1.1);
     std::ostringstream out;
-    write_summary_json(out, {sum}, {"x.deck", "manual"});
+    write_summary_json(out, {sum}, {"x.deck", "manual", {}});
     const nlohmann::json j = nlohmann::json::parse(out.str())["runs"][0];
     EXPECT_EQ(j.at("end_reason"), "numerical_failure");
     EXPECT_EQ(j.at("failure_time_s").get<double>(), 1.1);
@@ -355,7 +355,7 @@ TEST(Summary, JsonReadsBackWithTheRequiredKeys) {
     second.bridle_slack.push_back({0.05, 0.375, SlackLeg::leg1, false});
     second.riser_slack.push_back({1.0, 1.25, true});
     std::ostringstream out;
-    write_summary_json(out, {o.summary, second}, {"sample.deck", "1973"});
+    write_summary_json(out, {o.summary, second}, {"sample.deck", "1973", {}});
     const nlohmann::json doc = nlohmann::json::parse(out.str());
     EXPECT_EQ(doc.at("file"), "sample.deck");
     EXPECT_EQ(doc.at("equations"), "1973");

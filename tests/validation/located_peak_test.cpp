@@ -83,7 +83,7 @@ TEST_F(LocatedPeak, WithinTheToleranceOfTheConvergedPeak) {
 TEST_F(LocatedPeak, SummaryJsonAndPlotAgree) {
     const Peak& p = sample_->summary.tension;
     std::ostringstream json;
-    write_summary_json(json, {sample_->summary}, {"sample", "manual"});
+    write_summary_json(json, {sample_->summary}, {"sample", "manual", {}});
     const auto j = nlohmann::json::parse(json.str());
     EXPECT_EQ(j.at("runs").at(0).at("peak_tension_N").get<double>(), p.magnitude);
     EXPECT_EQ(j.at("runs").at(0).at("peak_tension_time_s").get<double>(), p.time);

@@ -64,6 +64,7 @@ OpeningSequence opening_sequence(const OpeningModel& in) {
         for (const DisreefTrigger& d : s.disreef) r.disreef.push_back(trigger_of(d));
         seq.canopy.stages.push_back(std::move(r));
     }
+    for (const DisreefTrigger& d : in.release) seq.release.push_back(trigger_of(d));
     return seq;
 }
 

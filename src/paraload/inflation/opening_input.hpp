@@ -12,8 +12,8 @@
 
 namespace paraload {
 
-// The sequence starts at line stretch (the 1973 start): no deploy triggers,
-// no extraction time, no release.
+// The stages and the release triggers (the deployment's line length and
+// extraction time are the model's: build_model() sets them).
 OpeningSequence opening_sequence(const OpeningModel& input);
 
 // The canopy's air from the case's shape ratios, with the momentum force

@@ -92,6 +92,13 @@ InputAccess stage_flag() {
     a.flag_in = [](Case& c, std::size_t i) -> bool& { return opening_of(c).stages[i].*M; };
     return a;
 }
+InputAccess opening_release() {
+    InputAccess a;
+    a.triggers_in = [](Case& c, std::size_t) -> std::vector<DisreefTrigger>& {
+        return opening_of(c).release;
+    };
+    return a;
+}
 InputAccess stage_triggers() {
     InputAccess a;
     a.triggers_in = [](Case& c, std::size_t i) -> std::vector<DisreefTrigger>& {
@@ -374,6 +381,11 @@ const std::vector<InputRow>& input_schema() {
          "line stretch to the first stage (bag strip)",
          "time from line stretch to the first stage's start (the canopy leaving the bag), during which the drag area is `initial_drag_area` (`start = \"pack_release\"`)",
          "", opening_real<&OpeningModel::extraction_time>()}, kOpening),
+        in_table({"decelerator.opening.release", K::triggers, D::dimensionless, "", {}, "none", S::any, 0, 0,
+         "",
+         "the decelerator is released at the first trigger",
+         "the triggers that release the decelerator (cut it away) once its first stage has started, the first to act; the run ends there, and a sequence's next phase starts (docs/inflation.md §7): the keys of a stage's `disreef`",
+         "", opening_release()}, kOpening),
         in_table({"decelerator.opening.stages[k].drag_area", K::real, D::area, "", {}, "required", S::positive, 0, 100000,
          "at most 1e5 m² (a canopy 350 m across)",
          "steady drag area of the stage",

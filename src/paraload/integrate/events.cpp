@@ -28,6 +28,8 @@ std::string_view event_kind_name(EventKind kind) {
             return "end-time";
         case EventKind::end_altitude:
             return "end-altitude";
+        case EventKind::end_release:
+            return "end-release";
         case EventKind::opening_stage:
             return "opening-stage";
         case EventKind::opening_corner:

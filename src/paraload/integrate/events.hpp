@@ -24,6 +24,7 @@ enum class EventKind {
     step_switch,               // T = TDTC: DT2 and DTP2 from here on
     end_time,                  // T = TTT (rk4: the first T > TTT)
     end_altitude,              // Z = HHH (rk4: the first Z < HHH)
+    end_release,               // the decelerator released (decelerator.opening.release)
     // Inflation by stages (decelerator.opening): a stage starts (line
     // stretch, a disreef), the drag area's slope jumps (overinflation peak,
     // a stage steady), the full-open stage is steady.

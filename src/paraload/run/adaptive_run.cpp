@@ -714,6 +714,12 @@ void AdaptiveRun<Stepper>::run() {
         }
         // The opening's time events reached (cutters, the drag area's corners).
         if (opening_.apply_due(t_, unpack(x_), e_, false, result_.events, true)) restart();
+        // A released decelerator ends the run (a sequence's next phase
+        // starts from here).
+        if (opening_.released()) {
+            finish(EndReason::released);
+            break;
+        }
         // Known stops reached.
         while (next_stop_index_ < stops_.size() && stops_[next_stop_index_].time <= t_) {
             const Stop& s = stops_[next_stop_index_++];

@@ -272,7 +272,9 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
                                               " s; what was computed up to there is kept"});
             break;
         }
-        const bool ending = end_altitude_switching(rc, s.forebody.z) > 0 || t > rc.end_time;
+        const bool released = opening.released();
+        const bool ending =
+            released || end_altitude_switching(rc, s.forebody.z) > 0 || t > rc.end_time;
         seq.begin_step(t, s);
         bool print = first;
         if (!first && ++since_print >= every) {
@@ -283,7 +285,8 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
         first = false;
         if (faulted) break;
         if (ending) {
-            result.end_reason = end_altitude_switching(rc, s.forebody.z) > 0
+            result.end_reason = released ? EndReason::released
+                                : end_altitude_switching(rc, s.forebody.z) > 0
                                     ? EndReason::end_altitude
                                     : EndReason::end_time;
             final_block = true;

@@ -20,6 +20,8 @@ class OpeningEvents {
     explicit OpeningEvents(const Model& m) : m_(m) {}
 
     bool active() const { return state_.has_value(); }
+    // The decelerator has been released (decelerator.opening.release).
+    bool released() const { return state_ && state_->phase == OpeningPhase::released; }
     // Null when the model has no opening (the table drives the inflation).
     const OpeningState* state() const { return state_ ? &*state_ : nullptr; }
 

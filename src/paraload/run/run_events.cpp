@@ -82,6 +82,8 @@ double end_altitude_switching(const RunControl& rc, double altitude) {
 }
 
 Event end_event(EndReason why, double t, const RunControl& rc, bool located) {
+    if (why == EndReason::released)
+        return {t, EventKind::end_release, "the decelerator released: the run ends", located};
     if (why == EndReason::end_altitude)
         return {t, EventKind::end_altitude,
                 std::string(located ? "Z = HHH = " : "Z < HHH = ") + fmt(rc.end_altitude) + " m",

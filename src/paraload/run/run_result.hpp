@@ -29,6 +29,7 @@ enum class EndReason {
     end_altitude,  // Z < HHH
     numerical_failure,
     interrupted,  // IntegratorSettings::stop_request was set (a signal)
+    released,     // the decelerator was released (decelerator.opening.release)
 };
 
 struct RunResult {

@@ -56,6 +56,7 @@ std::string trimmed(const std::string& s) {
 
 SummaryRecorder::SummaryRecorder(const Model& model) : model_(model) {
     partial_.title = trimmed(model.input.titles.header);
+    partial_.start_time = model.input.run.start_time;
 }
 
 void SummaryRecorder::on_step(double t, const State& s, const Evaluation& e) {
@@ -244,6 +245,8 @@ std::string_view end_reason_name(EndReason reason) {
             return "numerical_failure";
         case EndReason::interrupted:
             return "interrupted";
+        case EndReason::released:
+            return "released";
     }
     return "unknown";
 }

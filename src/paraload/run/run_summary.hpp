@@ -114,6 +114,7 @@ struct RunSummary {
     // The final block's T, Z, X (printed after "RUN ENDED BY CONSTRAINT");
     // after a numerical failure, the last finite observed state's, and
     // failure_time is when the failure was detected.
+    double start_time = 0;    // [s], the run's (run.start_time)
     double end_time = 0;      // [s]
     double end_altitude = 0;  // [m]
     double end_range = 0;     // [m]

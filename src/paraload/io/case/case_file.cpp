@@ -1129,6 +1129,51 @@ class FileReader {
   public:
     FileReader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
 
+    // [sequence] phases = ["drogue", "main"]: one name per [[runs]] entry;
+    // every phase but the last releases its decelerator.
+    void read_sequence(CaseFile& out, const std::vector<Layer>& overlays, bool multi) {
+        known_.add("sequence.phases");
+        const toml::node* node = root_.get("sequence");
+        if (node == nullptr) return;
+        const auto* table = node->as_table();
+        const toml::node* phases = table ? table->get("phases") : nullptr;
+        const auto* array = phases ? phases->as_array() : nullptr;
+        std::vector<std::string> names;
+        if (array)
+            for (std::size_t i = 0; i < array->size(); ++i) {
+                const auto* s = array->get(i)->as_string();
+                if (s == nullptr || s->get().empty() ||
+                    std::find(names.begin(), names.end(), s->get()) != names.end()) {
+                    names.clear();
+                    break;
+                }
+                names.push_back(s->get());
+            }
+        const std::size_t runs = multi ? overlays.size() : 1;
+        if (names.size() < 2 || names.size() != runs) {
+            add(line_of(phases ? *phases : *node), "sequence.phases",
+                "expected an array of " +
+                    std::string(runs < 2 ? "two or more" : std::to_string(runs)) +
+                    " distinct phase names, one per [[runs]] entry (the phases of the flight in "
+                    "order, such as [\"drogue\", \"main\"]), found " +
+                    (phases ? describe(*phases) : std::string("no value (the key is required)")));
+            return;
+        }
+        bool ok = true;
+        for (std::size_t i = 0; i + 1 < names.size(); ++i) {
+            const auto& opening = out.runs[i].input.decelerator.opening;
+            if (opening && !opening->release.empty()) continue;
+            add(overlays[i].line, overlays[i].prefix + "decelerator.opening.release",
+                "expected the release of phase \"" + names[i] +
+                    "\"'s decelerator (a trigger "
+                    "such as release = { altitude_below = \"3000 m\" } in its "
+                    "[decelerator.opening]: the phase \"" +
+                    names[i + 1] + "\" starts there), found none");
+            ok = false;
+        }
+        if (ok) out.sequence = std::move(names);
+    }
+
     CaseFile read() {
         CaseFile out;
         out.file = file_;
@@ -1178,6 +1223,8 @@ class FileReader {
             out.runs.push_back(reader.read());
             found.push_back(std::move(reader.problems));
         }
+
+        read_sequence(out, overlays, multi);
 
         // Unknown keys.
         walk(root_, "", "");

@@ -5,7 +5,9 @@
 // A file is one case, or, with an array of `[[runs]]` tables, several: each
 // `[[runs]]` entry is one run whose keys override the top-level ones (the
 // top level is then shared by the runs and is not a run itself), as a deck's
-// later runs reuse its tables.
+// later runs reuse its tables. With a `[sequence]` table, `phases = [names]`
+// one per [[runs]] entry, the runs are the phases of one flight (a drogue,
+// then the main): every phase but the last releases its decelerator.
 //
 // The reader refuses a file before anything runs: a TOML syntax error stops
 // it at once; otherwise every problem is collected (unknown keys, missing
@@ -34,6 +36,10 @@ struct CaseFile {
     std::string file;
     std::vector<CaseRun> runs;  // at least one
     CaseOutputs outputs;
+    // [sequence]: the runs are the phases of one flight, named so, each
+    // starting where the one before released its decelerator
+    // (run/sequence.hpp). Empty: independent runs.
+    std::vector<std::string> sequence;
 };
 
 // Reads and parses a case file; `path` as given names the file in messages

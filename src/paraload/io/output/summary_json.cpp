@@ -132,13 +132,17 @@ const char* end_text(EndReason r, bool located) {
             return "numerical failure";
         case EndReason::interrupted:
             return "interruption (signal)";
+        case EndReason::released:
+            return "the decelerator's release";
     }
     return "?";
 }
 
 bool end_located(const RunSummary& s) {
     for (const Event& e : s.events)
-        if (e.kind == EventKind::end_time || e.kind == EventKind::end_altitude) return e.located;
+        if (e.kind == EventKind::end_time || e.kind == EventKind::end_altitude ||
+            e.kind == EventKind::end_release)
+            return e.located;
     return false;
 }
 
@@ -159,6 +163,30 @@ void write_summary_json(std::ostream& out, const std::vector<RunSummary>& runs,
     Json list = Json::array();
     for (const RunSummary& s : runs) list.push_back(run_json(s));
     doc["runs"] = std::move(list);
+    if (!info.sequence.empty()) {
+        // One entry per phase of the flight that ran, from its run.
+        Json phases = Json::array();
+        for (std::size_t i = 0; i < runs.size() && i < info.sequence.size(); ++i) {
+            const RunSummary& s = runs[i];
+            Json p;
+            p["name"] = info.sequence[i];
+            p["run"] = s.run_number;
+            p["start_time_s"] = number(s.start_time);
+            p["end_time_s"] = number(s.end_time);
+            p["end_reason"] = std::string(end_reason_name(s.end_reason));
+            put_peak(p, "peak_tension", "N", s.tension, false);
+            put_peak(p, "peak_axial_load", "g", s.axial_load, true);
+            put_peak(p, "peak_normal_load", "g", s.normal_load, true);
+            put_peak(p, "decelerator_peak_axial_load", "g", s.decel_axial_load, true);
+            put_peak(p, "decelerator_peak_normal_load", "g", s.decel_normal_load, true);
+            if (s.snatch.present)
+                p["snatch"] = {{"line_stretch_time_s", number(s.snatch.line_stretch_time)},
+                               {"peak_tension_N", number(s.snatch.peak_tension)},
+                               {"peak_tension_time_s", number(s.snatch.peak_time)}};
+            phases.push_back(std::move(p));
+        }
+        doc["phases"] = std::move(phases);
+    }
     out << doc.dump(2) << '\n';
 }
 

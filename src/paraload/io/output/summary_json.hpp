@@ -28,7 +28,13 @@
 //   observed_states, wall_time_s,
 //   diagnostics: [{"severity": "warning"|"fatal", "time_s", "code", "message"}],
 //   events: [{"time_s", "kind": "riser-slack"|..., "description", "located"}]
-//     (integrate/events.hpp; located false: a fixed step bracketed it)
+//     (integrate/events.hpp; located false: a fixed step bracketed it),
+//   phases (inflation by stages): [{"name", "start_time_s", "peak_tension_N", ...}],
+//   snatch (a deployment): {"line_stretch_time_s", "peak_tension_N", "peak_tension_time_s"}
+// and, for a sequence (SummaryJsonInfo::sequence), a top-level
+//   phases: [{"name", "run", "start_time_s", "end_time_s", "end_reason",
+//             "peak_tension_N", "peak_tension_time_s", "peak_axial_load_g", ...,
+//             "decelerator_peak_axial_load_g", ..., "snatch"}]
 #pragma once
 
 #include <ostream>
@@ -42,6 +48,11 @@ namespace paraload {
 struct SummaryJsonInfo {
     std::string file;       // the deck (or case file) as given
     std::string equations;  // "1973" or "manual" (equation_set_name), or empty
+    // A sequence's phase names, one per run (CaseFile::sequence): the
+    // document then has a top-level "phases" list, a phase per run with its
+    // name, start and end, how it ended, its peak tension and g's and its
+    // snatch load.
+    std::vector<std::string> sequence;
 };
 
 // Writes the JSON document (indented, ending with a newline).
