@@ -98,7 +98,7 @@ struct OpeningModel {
     // inertia columns (against time) then stand for the shape's air mass and
     // the decelerator's inertia; the stages still give the drag area.
     bool air_mass_from_table = false;
-    // Where the run starts (docs/inflation.md §5): at line stretch, the riser
+    // Where the run starts (docs/inflation.md §7): at line stretch, the riser
     // just taut (the 1973 start), or at the pack's release from the
     // forebody, the riser and lines paying out to line stretch.
     bool starts_at_pack_release = false;

@@ -1,5 +1,5 @@
 // The run from the pack's release to line stretch (decelerator.opening.start
-// = "pack_release", OpeningPhase::deploying; docs/inflation.md §5). The
+// = "pack_release", OpeningPhase::deploying; docs/inflation.md §7). The
 // decelerator's six slots of the state hold the pack: its position and
 // velocity, and for a pitch the direction of the paid-out line (plus the
 // fixed angle of the riser's confluence point off the decelerator's axis),

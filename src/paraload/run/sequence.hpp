@@ -1,5 +1,5 @@
 // A sequence of decelerators on one forebody: a drogue, released, then the
-// main (docs/inflation.md §7). Each phase is a run of its own case (a case
+// main (docs/inflation.md §8). Each phase is a run of its own case (a case
 // file's [[runs]] entries under [sequence]); a phase ends when its
 // decelerator is released (decelerator.opening.release, EndReason::released)
 // and the next starts there: at that time, with the forebody's state, and
