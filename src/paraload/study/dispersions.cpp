@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <span>
 #include <stdexcept>
 
 #include "paraload/io/case/toml_library.hpp"
@@ -82,6 +83,21 @@ std::string list(const std::vector<std::string_view>& v) {
         s += v[i];
     }
     return s;
+}
+
+// The dispersion of `inputs` that already holds `path`, as its own input or
+// in its `also`; nullptr when none.
+struct Owner {
+    const DispersedInput* input = nullptr;
+    bool in_also = false;
+};
+Owner owner_of(std::span<const DispersedInput> inputs, const std::string& path) {
+    for (const DispersedInput& other : inputs) {
+        if (other.path == path) return {&other, false};
+        for (const LinkedInput& l : other.also)
+            if (l.path == path) return {&other, true};
+    }
+    return {};
 }
 
 class Reader {
@@ -174,15 +190,11 @@ class Reader {
                             : why);
             return;
         }
-        for (const auto& other : d.inputs) {
-            bool linked_there = false;
-            for (const LinkedInput& l : other.also) linked_there = linked_there || l.path == path;
-            if (other.path == path || linked_there) {
-                add(line, field,
-                    "expected each input dispersed once, found it dispersed also at line " +
-                        std::to_string(other.line) + (linked_there ? " (its also)" : ""));
-                return;
-            }
+        if (const Owner owner = owner_of(d.inputs, path); owner.input) {
+            add(line, field,
+                "expected each input dispersed once, found it dispersed also at line " +
+                    std::to_string(owner.input->line) + (owner.in_also ? " (its also)" : ""));
+            return;
         }
         DispersedInput in;
         in.path = path;
@@ -329,7 +341,7 @@ class Reader {
                           (info.is_table ? ", a table" : "") + "), found " + path + " (" +
                           std::string(si_unit(other->dimension)) +
                           (other->is_table ? ", a table" : "") + ")";
-            else if (path == in.path || dispersed(d, in, path))
+            else if (owner_of(d.inputs, path).input || owner_of(std::span(&in, 1), path).input)
                 problem = "expected an input not dispersed otherwise, found " + path +
                           ", which is already";
             if (!problem.empty()) {
@@ -355,17 +367,6 @@ class Reader {
             if (!plausible(shifted, *other, at + " " + path)) return false;
         }
         return true;
-    }
-
-    static bool dispersed(const Dispersions& d, const DispersedInput& in, const std::string& path) {
-        for (const LinkedInput& l : in.also)
-            if (l.path == path) return true;
-        for (const DispersedInput& other : d.inputs) {
-            if (other.path == path) return true;
-            for (const LinkedInput& l : other.also)
-                if (l.path == path) return true;
-        }
-        return false;
     }
 
     // Bounded distributions: their bounds, as values of the input, within
