@@ -181,10 +181,7 @@ void set_input(Case& c, std::string_view path, std::string_view text) {
         if (text != no && text != yes)
             refuse(entry_path(row, index),
                    "expected " + range_text(row) + ", found \"" + clip(text) + "\"");
-        // A bool, not the binding: clang 14 cannot capture a structured binding.
-        const bool on = text == yes;
-        change_checked(
-            c, row, [&, i = index](Case& n) { row.access.flag_in(n, i) = on; }, index);
+        set_flag(c, path, text == yes);
         return;
     }
     if (row.kind == InputKind::triggers)
@@ -216,6 +213,20 @@ void set_input(Case& c, std::string_view path, std::string_view text) {
     const auto q = parse_quantity(text, row.dimension);
     if (!q.si) refuse(std::string(row.path), q.error);
     set_input(c, path, *q.si);
+}
+
+bool get_flag(const Case& c, std::string_view path) {
+    const auto [r, index, error] = resolved(c, path);
+    if (r->kind != InputKind::flag) wrong_kind(*r, "a flag");
+    return r->access.flag_in(const_cast<Case&>(c), index);  // read only
+}
+
+void set_flag(Case& c, std::string_view path, bool on) {
+    const auto [r, index, error] = resolved(c, path);
+    const InputRow& row = *r;
+    if (row.kind != InputKind::flag) wrong_kind(row, "a flag");
+    change_checked(
+        c, row, [&, i = index](Case& n) { row.access.flag_in(n, i) = on; }, index);
 }
 
 void scale_input(Case& c, std::string_view path, double factor) {

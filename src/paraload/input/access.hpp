@@ -58,6 +58,13 @@ inline void set_input(Case& c, std::string_view path, const char* text) {
     set_input(c, path, std::string_view(text));
 }
 
+// A flag input (`decelerator.opening.stages[2].skipped`): true, or for a
+// flag of two words its second (`fill_constant_to`: "peak"). get_input()
+// and set_input() give and take the words; these the bool. A dispersion
+// study draws flags through them.
+bool get_flag(const Case& c, std::string_view path);
+void set_flag(Case& c, std::string_view path, bool on);
+
 // Multiplies every value of the input at `path` by `factor` (a real input,
 // a table's column, every value of a coefficient table); checked as a set.
 void scale_input(Case& c, std::string_view path, double factor);
