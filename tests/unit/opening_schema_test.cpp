@@ -263,7 +263,7 @@ TEST(OpeningSchema, AnUnknownStageOrKeyIsRefusedWithItsLine) {
         {"decelerator.opening.stages[4].fill_constant",
          "expected an entry of decelerator.opening.stages from 1 to 3"},
         {"decelerator.opening.stages[0].fill_constant", "(from 1)"},
-        {"decelerator.opening.stages[1].fill_constant_to", "which is none"},
+        {"decelerator.opening.stages[1].disreef", "which is none"},
         {"decelerator.opening.stages[1].fill_constants", "which is none"},
     };
     for (const auto& b : bad) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -27,6 +28,22 @@ class FakeSchema : public CaseInputs {
         inputs_["forebody.mass"] = {Dimension::mass, 1000, false, 0.0, std::nullopt};
         inputs_["decelerator.inflation.time"] = {Dimension::time, 0, true, std::nullopt,
                                                  std::nullopt};
+        InputInfo flag;
+        flag.is_flag = true;
+        inputs_[kSkipped] = flag;
+        inputs_["decelerator.opening.stages[1].skipped"] = flag;
+        inputs_[kLastSkipped] = flag;
+        flag.off_word = "steady";
+        flag.on_word = "peak";
+        flag.nominal = 1;
+        inputs_[kFillTo] = flag;
+    }
+    static constexpr const char* kSkipped = "decelerator.opening.stages[2].skipped";
+    static constexpr const char* kLastSkipped = "decelerator.opening.stages[3].skipped";
+    static constexpr const char* kFillTo = "decelerator.opening.stages[1].fill_constant_to";
+    // As the case's checks word it: the last stage cannot be skipped.
+    std::string why_refused(std::string_view path, bool on) const override {
+        return path == kLastSkipped && on ? "expected the last stage (full open) not skipped" : "";
     }
     std::optional<InputInfo> describe(std::string_view path) const override {
         const auto it = inputs_.find(std::string(path));
@@ -34,8 +51,10 @@ class FakeSchema : public CaseInputs {
         return it->second;
     }
     void set(std::string_view path, double si) override { set_[std::string(path)] = si; }
+    void set_flag(std::string_view path, bool on) override { flags_[std::string(path)] = on; }
     void scale(std::string_view path, double f) override { scaled_[std::string(path)] = f; }
     std::map<std::string, double> set_, scaled_;
+    std::map<std::string, bool> flags_;
 
   private:
     std::map<std::string, InputInfo> inputs_;
@@ -234,8 +253,8 @@ TEST(StudyDispersions, OtherMistakesNamed) {
               std::string::npos);
     EXPECT_NE(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"gauss\"\n")
                   .find("line 2:field dispersions.initial.velocity.distribution: expected normal, "
-                        "truncated_normal, uniform, lognormal, triangular or choice, found the "
-                        "string \"gauss\""),
+                        "truncated_normal, uniform, lognormal, triangular, choice or bernoulli, "
+                        "found the string \"gauss\""),
               std::string::npos);
     EXPECT_NE(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\n")
                   .find("sigma: expected sigma for a normal distribution, found no value"),
@@ -338,5 +357,191 @@ TEST(StudyDispersions, AlsoRefusesWhatItCannotMove) {
                           "lower = \"1.5 m/s\"\nupper = \"200 m/s\"\n"
                           "also = [\"initial.decelerator.velocity\"]\n")
                   .find("plausible range [0, 3000] m/s, found -6 m/s"),
+              std::string::npos);
+}
+
+// A flag drawn true with its probability: the fraction of cases within a
+// binomial 4 sigma band (Monte Carlo), within one case of n p (Latin
+// hypercube strata), and the same values for the same seed and case.
+TEST(StudyDispersions, AFlagIsDrawnTrueWithItsProbability) {
+    FakeSchema schema;
+    const Dispersions d = read_dispersions(R"(
+[dispersions."initial.velocity"]
+distribution = "normal"
+sigma = "2 m/s"
+[dispersions."decelerator.opening.stages[2].skipped"]
+distribution = "bernoulli"
+probability = 0.05
+[dispersions."decelerator.opening.stages[1].fill_constant_to"]
+distribution = "bernoulli"
+probability = 0.7
+)",
+                                           "case.toml", schema);
+    ASSERT_EQ(d.inputs.size(), 3u);
+    EXPECT_TRUE(d.inputs[1].is_flag);
+    EXPECT_EQ(d.inputs[1].distribution.kind, DistributionKind::bernoulli);
+    EXPECT_EQ(d.inputs[1].distribution.probability, 0.05);
+    EXPECT_EQ(d.inputs[2].nominal, 1);  // "peak" now
+    const std::uint64_t n = 2000;
+    for (const Sampling sampling : {Sampling::monte_carlo, Sampling::latin_hypercube}) {
+        const DispersionSampler sampler(d, 20261222, n, sampling);
+        const DispersionSampler other_seed(d, 20261223, n, sampling);
+        std::array<double, 2> set = {0, 0};
+        bool any_differs = false;
+        for (std::uint64_t i = 0; i < n; ++i) {
+            const auto v = sampler.values(i);
+            for (std::size_t k = 1; k < 3; ++k) {
+                ASSERT_TRUE(v[k] == 0 || v[k] == 1) << v[k];
+                set[k - 1] += v[k];
+            }
+            EXPECT_EQ(v, sampler.values(i));
+            any_differs = any_differs || other_seed.values(i)[1] != v[1];
+            apply_values(d, v, schema);
+            EXPECT_EQ(schema.flags_.at(FakeSchema::kSkipped), v[1] == 1);
+            EXPECT_EQ(schema.flags_.at(FakeSchema::kFillTo), v[2] == 1);
+            EXPECT_EQ(schema.set_.count(FakeSchema::kSkipped), 0u);
+        }
+        EXPECT_TRUE(any_differs);
+        for (const auto& [count, p] : {std::pair{set[0], 0.05}, std::pair{set[1], 0.7}}) {
+            const double band = sampling == Sampling::monte_carlo
+                                    ? 4 * std::sqrt(static_cast<double>(n) * p * (1 - p))
+                                    : 1.0;
+            EXPECT_NEAR(count, static_cast<double>(n) * p, band) << sampling_name(sampling);
+        }
+    }
+    // Probabilities 0 and 1: never and always.
+    for (const double p : {0.0, 1.0}) {
+        const Dispersions e = read_dispersions(
+            "[dispersions.\"decelerator.opening.stages[2].skipped\"]\ndistribution = "
+            "\"bernoulli\"\nprobability = " +
+                std::string(p == 0 ? "0" : "1") + "\n",
+            "case.toml", schema);
+        const DispersionSampler sampler(e, 3, 500, Sampling::monte_carlo);
+        for (std::uint64_t i = 0; i < 500; ++i) ASSERT_EQ(sampler.values(i)[0], p);
+    }
+}
+
+TEST(StudyDispersions, AFlagsMistakesAreNamedWithLineAndField) {
+    const std::string head = "\n[dispersions.\"decelerator.opening.stages[2].skipped\"]\n";
+    const std::string field = "field dispersions.decelerator.opening.stages[2].skipped";
+    // Not a probability.
+    EXPECT_EQ(one_problem(head + "distribution = \"bernoulli\"\nprobability = 1.5\n"),
+              "case.toml:line 4:" + field +
+                  ".probability: expected a probability in [0, 1], "
+                  "found 1.5");
+    EXPECT_EQ(one_problem(head + "distribution = \"bernoulli\"\nprobability = -0.01\n"),
+              "case.toml:line 4:" + field +
+                  ".probability: expected a probability in [0, 1], "
+                  "found -0.01");
+    EXPECT_EQ(one_problem(head + "distribution = \"bernoulli\"\nprobability = \"5 %\"\n"),
+              "case.toml:line 4:" + field +
+                  ".probability: expected a number, found the string "
+                  "\"5 %\"");
+    EXPECT_EQ(one_problem(head + "distribution = \"bernoulli\"\n"),
+              "case.toml:line 2:" + field +
+                  ".probability: expected probability for a bernoulli "
+                  "distribution, found no value (the key is required)");
+    // A deviation on a flag, a distribution of numbers for a flag, an apply.
+    EXPECT_EQ(one_problem(head + "distribution = \"bernoulli\"\nprobability = 0.1\nsigma = 1\n"),
+              "case.toml:line 5:" + field +
+                  ".sigma: unknown key for a bernoulli distribution, "
+                  "expected probability");
+    EXPECT_EQ(
+        one_problem(head + "distribution = \"normal\"\nsigma = 1\n"),
+        "case.toml:line 3:" + field +
+            ".distribution: expected \"bernoulli\" for a flag "
+            "(decelerator.opening.stages[2].skipped is false or true; probability = P sets it "
+            "true in a fraction P of the cases), found the string \"normal\"");
+    EXPECT_NE(one_problem("[dispersions.\"decelerator.opening.stages[1].fill_constant_to\"]\n"
+                          "distribution = \"choice\"\nvalues = [0, 1]\n")
+                  .find("line 2:field dispersions.decelerator.opening.stages[1].fill_constant_to."
+                        "distribution: expected \"bernoulli\" for a flag (decelerator.opening."
+                        "stages[1].fill_constant_to is steady or peak; probability = P sets it "
+                        "peak"),
+              std::string::npos);
+    EXPECT_EQ(one_problem(head + "distribution = \"bernoulli\"\napply = \"relative\"\n"
+                                 "probability = 0.1\n"),
+              "case.toml:line 4:" + field +
+                  ".apply: expected no apply for a flag (the draw is "
+                  "the flag's value: 1 true, 0 false), found the string \"relative\"");
+    // A probability on a number.
+    EXPECT_EQ(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"bernoulli\"\n"
+                          "probability = 0.1\n"),
+              "case.toml:line 2:field dispersions.initial.velocity.distribution: expected normal, "
+              "truncated_normal, uniform, lognormal, triangular or choice for an input of numbers "
+              "(initial.velocity, in m/s; a bernoulli draws a flag), found the string "
+              "\"bernoulli\"");
+    EXPECT_EQ(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\n"
+                          "sigma = 1\nprobability = 0.1\n"),
+              "case.toml:line 4:field dispersions.initial.velocity.probability: unknown key for a "
+              "normal distribution, expected mean or sigma");
+    // A value the case cannot run with: refused unless its probability is 0.
+    EXPECT_EQ(one_problem("[dispersions.\"decelerator.opening.stages[3].skipped\"]\n"
+                          "distribution = \"bernoulli\"\nprobability = 0.05\n"),
+              "case.toml:line 3:field dispersions.decelerator.opening.stages[3].skipped."
+              "probability: expected probability = 0 (the case cannot run with "
+              "decelerator.opening.stages[3].skipped = true: expected the last stage (full open) "
+              "not skipped), found 0.05");
+    EXPECT_TRUE(problems("[dispersions.\"decelerator.opening.stages[3].skipped\"]\n"
+                         "distribution = \"bernoulli\"\nprobability = 0\n")
+                    .empty());
+    // Dispersed twice.
+    // (quoted, then as nested tables: one TOML file cannot repeat a table).
+    EXPECT_NE(one_problem(head + "distribution = \"bernoulli\"\nprobability = 0.1\n"
+                                 "[dispersions.decelerator.opening.\"stages[2]\".skipped]\n"
+                                 "distribution = \"bernoulli\"\nprobability = 0.2\n")
+                  .find(field + ": expected each input dispersed once, found it dispersed also "
+                                "at line "),
+              std::string::npos);
+}
+
+// `also` between flags: the linked flag takes the draw's value; across
+// kinds (a flag and a number) it is refused.
+TEST(StudyDispersions, AlsoLinksFlagsToFlagsOnly) {
+    FakeSchema schema;
+    const Dispersions d = read_dispersions(R"(
+[dispersions."decelerator.opening.stages[1].skipped"]
+distribution = "bernoulli"
+probability = 0.5
+also = ["decelerator.opening.stages[2].skipped", "decelerator.opening.stages[1].fill_constant_to"]
+)",
+                                           "case.toml", schema);
+    const DispersionSampler sampler(d, 5, 64, Sampling::monte_carlo);
+    int on = 0;
+    for (std::uint64_t i = 0; i < 64; ++i) {
+        const auto v = sampler.values(i);
+        apply_values(d, v, schema);
+        on += v[0] == 1;
+        EXPECT_EQ(schema.flags_.at("decelerator.opening.stages[1].skipped"), v[0] == 1);
+        EXPECT_EQ(schema.flags_.at(FakeSchema::kSkipped), v[0] == 1);
+        EXPECT_EQ(schema.flags_.at(FakeSchema::kFillTo), v[0] == 1);  // though nominally peak
+    }
+    EXPECT_GT(on, 0);
+    EXPECT_LT(on, 64);
+
+    const std::string flag =
+        "[dispersions.\"decelerator.opening.stages[1].skipped\"]\ndistribution = "
+        "\"bernoulli\"\nprobability = 0.5\n";
+    EXPECT_EQ(one_problem(flag + "also = [\"initial.velocity\"]\n"),
+              "case.toml:line 4:field dispersions.decelerator.opening.stages[1].skipped.also: "
+              "expected an input of the same kind and dimension as decelerator.opening.stages[1]."
+              "skipped (a flag), found initial.velocity (m/s)");
+    EXPECT_EQ(one_problem("[dispersions.\"initial.velocity\"]\ndistribution = \"normal\"\n"
+                          "sigma = 1\nalso = [\"decelerator.opening.stages[1].skipped\"]\n"),
+              "case.toml:line 4:field dispersions.initial.velocity.also: expected an input of the "
+              "same kind and dimension as initial.velocity (m/s), found "
+              "decelerator.opening.stages[1].skipped (a flag)");
+    // A linked flag the case cannot run with set.
+    EXPECT_EQ(one_problem(flag + "also = [\"decelerator.opening.stages[3].skipped\"]\n"),
+              "case.toml:line 4:field dispersions.decelerator.opening.stages[1].skipped.also "
+              "decelerator.opening.stages[3].skipped: expected probability = 0 (the case cannot "
+              "run with decelerator.opening.stages[3].skipped = true: expected the last stage "
+              "(full open) not skipped), found 0.5");
+    EXPECT_NE(one_problem(flag + "also = [\"decelerator.opening.stages[1].skipped\"]\n")
+                  .find("expected an input not dispersed otherwise"),
+              std::string::npos);
+    EXPECT_NE(one_problem(flag + "also = [\"decelerator.opening.stages[2].skipped\", "
+                                 "\"decelerator.opening.stages[2].skipped\"]\n")
+                  .find("expected an input not dispersed otherwise"),
               std::string::npos);
 }

@@ -55,6 +55,13 @@ Distribution choice(std::vector<double> values, std::vector<double> weights) {
     return d;
 }
 
+Distribution bernoulli(double p) {
+    Distribution d;
+    d.kind = DistributionKind::bernoulli;
+    d.probability = p;
+    return d;
+}
+
 const double probes[] = {1e-12, 1e-6, 0.001, 0.0227, 0.3, 0.5, 0.7, 0.9773, 0.999, 1 - 1e-6};
 
 }  // namespace
@@ -172,4 +179,34 @@ TEST(StudyDistribution, ApplicationToTheNominal) {
     EXPECT_EQ(apply(Application::absolute, 100, 97), 97);
     EXPECT_EQ(apply(Application::relative, 100, 0.03), 100 * (1 + 0.03));
     EXPECT_EQ(apply(Application::factor, 100, 1.02), 1.02);
+}
+
+// A flag's draw: 1 on the top p of (0, 1), so non-decreasing in u; its CDF,
+// moments and refusals.
+TEST(StudyDistribution, BernoulliIsOneWithItsProbability) {
+    const Distribution d = bernoulli(0.05);
+    EXPECT_EQ(d.problem(), "");
+    EXPECT_EQ(distribution_name(d.kind), "bernoulli");
+    double previous = 0;
+    for (double u : probes) {
+        const double q = d.quantile(u);
+        EXPECT_EQ(q, u > 0.95 ? 1 : 0) << u;
+        EXPECT_GE(q, previous);
+        previous = q;
+    }
+    EXPECT_EQ(d.quantile(0.9499), 0);
+    EXPECT_EQ(d.quantile(0.9501), 1);
+    EXPECT_EQ(d.cdf(-0.5), 0);
+    EXPECT_EQ(d.cdf(0), 0.95);
+    EXPECT_EQ(d.cdf(1), 1);
+    EXPECT_EQ(d.expected_mean(), 0.05);
+    EXPECT_DOUBLE_EQ(d.expected_sigma(), std::sqrt(0.05 * 0.95));
+    for (double u : {1e-300, 0.5, 1 - 0x1p-53}) {
+        EXPECT_EQ(bernoulli(0).quantile(u), 0);
+        EXPECT_EQ(bernoulli(1).quantile(u), 1);
+    }
+    EXPECT_EQ(bernoulli(1).problem(), "");
+    EXPECT_EQ(bernoulli(1.5).problem(), "expected a probability in [0, 1], found 1.5");
+    EXPECT_EQ(bernoulli(-0.1).problem(), "expected a probability in [0, 1], found -0.1");
+    EXPECT_EQ(bernoulli(std::nan("")).problem(), "expected a probability in [0, 1], found nan");
 }

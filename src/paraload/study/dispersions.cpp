@@ -51,6 +51,7 @@ const std::vector<std::pair<std::string_view, DistributionKind>> kinds = {
     {"lognormal", DistributionKind::lognormal},
     {"triangular", DistributionKind::triangular},
     {"choice", DistributionKind::choice},
+    {"bernoulli", DistributionKind::bernoulli},
 };
 
 // The parameters each distribution takes (beyond distribution and apply),
@@ -72,6 +73,8 @@ Keys keys_of(DistributionKind k) {
             return {{"lower", "mode", "upper"}, {"lower", "upper"}};
         case DistributionKind::choice:
             return {{"values", "weights"}, {"values"}};
+        case DistributionKind::bernoulli:
+            return {{"probability"}, {"probability"}};
     }
     return {};
 }
@@ -83,6 +86,17 @@ std::string list(const std::vector<std::string_view>& v) {
         s += v[i];
     }
     return s;
+}
+
+// An input's kind and unit in a message: "m/s", "m/s, a table", "a flag".
+std::string kind_text(const InputInfo& info) {
+    if (info.is_flag) return "a flag";
+    return std::string(si_unit(info.dimension)) + (info.is_table ? ", a table" : "");
+}
+
+// A flag's value as a case file writes it: "true", "peak".
+std::string flag_word(const InputInfo& info, bool on) {
+    return on ? info.on_word : info.off_word;
 }
 
 // The dispersion of `inputs` that already holds `path`, as its own input or
@@ -199,6 +213,7 @@ class Reader {
         DispersedInput in;
         in.path = path;
         in.line = line;
+        in.is_flag = info->is_flag;
 
         // distribution
         const toml::node& dist = *t.get("distribution");
@@ -214,6 +229,24 @@ class Reader {
             return;
         }
         in.distribution.kind = kind->second;
+        const bool bernoulli = kind->second == DistributionKind::bernoulli;
+        if (info->is_flag && !bernoulli) {
+            add(line_of(dist), field + ".distribution",
+                "expected \"bernoulli\" for a flag (" + path + " is " + flag_word(*info, false) +
+                    " or " + flag_word(*info, true) + "; probability = P sets it " +
+                    flag_word(*info, true) + " in a fraction P of the cases), found " +
+                    describe(dist));
+            return;
+        }
+        if (!info->is_flag && bernoulli) {
+            std::vector<std::string_view> names;
+            for (const auto& k : kinds)
+                if (k.second != DistributionKind::bernoulli) names.push_back(k.first);
+            add(line_of(dist), field + ".distribution",
+                "expected " + list(names) + " for an input of numbers (" + path + ", in " +
+                    kind_text(*info) + "; a bernoulli draws a flag), found " + describe(dist));
+            return;
+        }
 
         // apply
         if (const toml::node* a = t.get("apply")) {
@@ -228,6 +261,13 @@ class Reader {
             else {
                 add(line_of(*a), field + ".apply",
                     "expected \"absolute\", \"relative\" or \"factor\", found " + describe(*a));
+                return;
+            }
+            if (info->is_flag && in.application != Application::absolute) {
+                add(line_of(*a), field + ".apply",
+                    "expected no apply for a flag (the draw is the flag's value: 1 " +
+                        flag_word(*info, true) + ", 0 " + flag_word(*info, false) + "), found " +
+                        describe(*a));
                 return;
             }
         }
@@ -276,9 +316,10 @@ class Reader {
         q.mean = q.mode = q.median = centre;
         const auto param = [&](std::string_view k, double& out) {
             if (const toml::node* n = t.get(k)) {
-                const auto v = k == "log_sigma" ? pure_number(*n, field + "." + std::string(k))
-                                                : parameter(*n, field + "." + std::string(k),
-                                                            in.application, info->dimension);
+                const std::string at = field + "." + std::string(k);
+                const auto v = k == "log_sigma" || k == "probability"
+                                   ? pure_number(*n, at)
+                                   : parameter(*n, at, in.application, info->dimension);
                 if (!v) return false;
                 out = *v;
             }
@@ -286,7 +327,7 @@ class Reader {
         };
         ok = param("mean", q.mean) && param("sigma", q.sigma) && param("lower", q.lower) &&
              param("upper", q.upper) && param("mode", q.mode) && param("median", q.median) &&
-             param("log_sigma", q.log_sigma);
+             param("log_sigma", q.log_sigma) && param("probability", q.probability);
         if (!ok) return;
         if (!read_list(t, "values", field, in.application, info->dimension, q.values) ||
             !read_list(t, "weights", field, Application::factor, Dimension::dimensionless,
@@ -302,10 +343,17 @@ class Reader {
             }
         }
         if (const std::string p = q.problem(); !p.empty()) {
-            add(line, field, p);
+            // A probability's problem at its key; the others at the table,
+            // as they may concern several keys.
+            if (bernoulli)
+                add(line_of(*t.get("probability")), field + ".probability", p);
+            else
+                add(line, field, p);
             return;
         }
-        if (in.application != Application::factor && !plausible(in, *info, field)) return;
+        if (info->is_flag && !flag_plausible(in, path, *info, t, field)) return;
+        if (in.application != Application::factor && !info->is_flag && !plausible(in, *info, field))
+            return;
         if (const toml::node* a = t.get("also"); a && !linked(*a, *info, field, d, in)) return;
         d.inputs.push_back(std::move(in));
     }
@@ -334,13 +382,11 @@ class Reader {
             else if (!other)
                 problem = "expected the path of an input, found \"" + path +
                           "\", which is none (paraload schema lists them)";
-            else if (other->is_table != info.is_table ||
-                     (in.application != Application::factor && other->dimension != info.dimension))
+            else if (other->is_table != info.is_table || other->is_flag != info.is_flag ||
+                     (in.application != Application::factor && !info.is_flag &&
+                      other->dimension != info.dimension))
                 problem = "expected an input of the same kind and dimension as " + in.path + " (" +
-                          std::string(si_unit(info.dimension)) +
-                          (info.is_table ? ", a table" : "") + "), found " + path + " (" +
-                          std::string(si_unit(other->dimension)) +
-                          (other->is_table ? ", a table" : "") + ")";
+                          kind_text(info) + "), found " + path + " (" + kind_text(*other) + ")";
             else if (owner_of(d.inputs, path).input || owner_of(std::span(&in, 1), path).input)
                 problem = "expected an input not dispersed otherwise, found " + path +
                           ", which is already";
@@ -350,6 +396,11 @@ class Reader {
             }
             LinkedInput l{path, in.application == Application::factor ? 1.0 : other->nominal};
             in.also.push_back(l);
+            // A linked flag takes the draw's value: it must be able to.
+            if (info.is_flag) {
+                if (!flag_plausible(in, path, *other, n, at + " " + path)) return false;
+                continue;
+            }
             if (in.application == Application::factor) continue;
             // The linked input's own range at the draw's bounds.
             DispersedInput shifted = in;
@@ -365,6 +416,26 @@ class Reader {
                 for (double& v : q.values) v += by;
             }
             if (!plausible(shifted, *other, at + " " + path)) return false;
+        }
+        return true;
+    }
+
+    // A flag drawn true with probability p: the case must be able to run
+    // with it true (p > 0) and false (p < 1); the case's own refusal is
+    // quoted. `at` gives the line of the problem.
+    bool flag_plausible(const DispersedInput& in, const std::string& path, const InputInfo& info,
+                        const toml::node& at, const std::string& field) {
+        const double p = in.distribution.probability;
+        for (const bool on : {true, false}) {
+            if (on ? !(p > 0) : !(p < 1)) continue;
+            const std::string why = schema_.why_refused(path, on);
+            if (why.empty()) continue;
+            const toml::node* key = at.is_table() ? at.as_table()->get("probability") : &at;
+            add(line_of(key ? *key : at), field + (at.is_table() ? ".probability" : ""),
+                "expected probability = " + std::string(on ? "0" : "1") +
+                    " (the case cannot run with " + path + " = " + flag_word(info, on) + ": " +
+                    why + "), found " + number(p));
+            return false;
         }
         return true;
     }
@@ -390,6 +461,8 @@ class Reader {
             case DistributionKind::choice:
                 for (double v : q.values) ends.push_back({"values", v});
                 break;
+            case DistributionKind::bernoulli:
+                return true;  // a flag's: flag_plausible()
         }
         const double lo = info.minimum.value_or(-HUGE_VAL), hi = info.maximum.value_or(HUGE_VAL);
         for (const auto& [name, v] : ends) {
@@ -601,6 +674,7 @@ std::vector<double> DispersionSampler::values(std::uint64_t case_index) const {
 }
 
 double linked_value(const DispersedInput& in, const LinkedInput& linked, double value) {
+    if (in.is_flag) return value;
     switch (in.application) {
         case Application::absolute:
             return linked.nominal + (value - in.nominal);
@@ -617,7 +691,9 @@ void apply_values(const Dispersions& d, std::span<const double> values, CaseInpu
     for (std::size_t j = 0; j < values.size(); ++j) {
         const DispersedInput& in = d.inputs[j];
         const auto put = [&](const std::string& path, double v) {
-            if (in.application == Application::factor)
+            if (in.is_flag)
+                target.set_flag(path, v != 0);
+            else if (in.application == Application::factor)
                 target.scale(path, v);
             else
                 target.set(path, v);

@@ -28,6 +28,10 @@
 //   also = ["initial.decelerator.speed"]   # by the same amount (absolute),
 //                                          # fraction (relative) or factor
 //
+//   [dispersions."decelerator.opening.stages[2].skipped"]   # a flag
+//   distribution = "bernoulli"             # true (or its second word,
+//   probability = 0.05                     # "peak") in 5 % of the cases
+//
 //   [dispersions.correlation]              # Spearman rank correlations
 //   inputs = ["initial.velocity", "decelerator.mass"]
 //   matrix = [[1, 0.3], [0.3, 1]]
@@ -58,9 +62,13 @@ namespace paraload::study {
 
 struct InputInfo {
     Dimension dimension = Dimension::dimensionless;
-    double nominal = 0;                      // SI; unused for a table
+    double nominal = 0;                      // SI; unused for a table; a flag's 0 or 1
     bool is_table = false;                   // a table can only be dispersed by a factor
     std::optional<double> minimum, maximum;  // the plausible range, SI
+    // A flag is drawn by a bernoulli alone; its values as a case file
+    // writes them (0, 1): "false", "true" or its two words ("steady", "peak").
+    bool is_flag = false;
+    std::string off_word = "false", on_word = "true";
 };
 
 // What a study needs of the input schema, for one case.
@@ -73,8 +81,14 @@ class CaseInputs {
     // an entry of decelerator.opening.stages from 1 to 3 ..."); empty when it
     // does or is no row at all.
     virtual std::string why_none(std::string_view) const { return {}; }
+    // Why this case cannot run with the flag at `path` set to `on` (the
+    // case's own checks: the last stage may not be skipped, ...); empty when
+    // it can.
+    virtual std::string why_refused(std::string_view, bool) const { return {}; }
     // Sets a scalar input to `si`.
     virtual void set(std::string_view path, double si) = 0;
+    // Sets a flag (true: its second word).
+    virtual void set_flag(std::string_view path, bool on) = 0;
     // Multiplies every value of a table by `factor`.
     virtual void scale(std::string_view path, double factor) = 0;
 };
@@ -90,7 +104,8 @@ struct DispersedInput {
     std::vector<LinkedInput> also;  // set from the same draw, in the file's order
     Application application = Application::absolute;
     Distribution distribution;  // of q, in SI, fractions or factors
-    double nominal = 0;         // SI; 1 for a factor
+    double nominal = 0;         // SI; 1 for a factor; a flag's 0 or 1
+    bool is_flag = false;       // drawn 0 or 1 (bernoulli), set as false or true
     int line = 0;
 };
 
@@ -121,11 +136,13 @@ class DispersionSampler {
 };
 
 // The value of a linked input for its dispersion's drawn `value`: the same
-// deviation from the nominal (absolute), fraction (relative) or factor.
+// deviation from the nominal (absolute), fraction (relative) or factor; a
+// flag's own value.
 double linked_value(const DispersedInput& in, const LinkedInput& linked, double value);
 
 // Applies case values to a case: set() for scalars, scale() for factors,
-// each input's `also` from the same value.
+// set_flag() for flags (0 false, else true), each input's `also` from the
+// same value.
 void apply_values(const Dispersions& dispersions, std::span<const double> values,
                   CaseInputs& target);
 

@@ -59,6 +59,8 @@ std::string_view distribution_name(DistributionKind k) {
             return "triangular";
         case DistributionKind::choice:
             return "choice";
+        case DistributionKind::bernoulli:
+            return "bernoulli";
     }
     return "?";
 }
@@ -106,6 +108,11 @@ double Distribution::quantile(double u) const {
                 if (weights.empty() || weights[k] > 0) return values[k];
             return values.back();
         }
+        case DistributionKind::bernoulli:
+            // Non-decreasing in u, as every quantile here, so that Latin
+            // hypercube strata and the copula keep their meaning: 1 on the
+            // top `probability` of (0, 1).
+            return u > 1 - probability ? 1.0 : 0.0;
     }
     return mean;
 }
@@ -139,6 +146,8 @@ double Distribution::cdf(double q) const {
             }
             return below / total;
         }
+        case DistributionKind::bernoulli:
+            return q < 0 ? 0 : q < 1 ? 1 - probability : 1;
     }
     return 0;
 }
@@ -168,6 +177,8 @@ double Distribution::expected_mean() const {
             }
             return s / total;
         }
+        case DistributionKind::bernoulli:
+            return probability;
     }
     return mean;
 }
@@ -204,6 +215,8 @@ double Distribution::expected_sigma() const {
             }
             return std::sqrt(s / total);
         }
+        case DistributionKind::bernoulli:
+            return std::sqrt(probability * (1 - probability));
     }
     return sigma;
 }
@@ -264,6 +277,10 @@ std::string Distribution::problem() const {
             }
             return "";
         }
+        case DistributionKind::bernoulli:
+            if (!(probability >= 0 && probability <= 1))
+                return "expected a probability in [0, 1], found " + number(probability);
+            return "";
     }
     return "";
 }

@@ -16,7 +16,15 @@
 
 namespace paraload::study {
 
-enum class DistributionKind { normal, truncated_normal, uniform, lognormal, triangular, choice };
+enum class DistributionKind {
+    normal,
+    truncated_normal,
+    uniform,
+    lognormal,
+    triangular,
+    choice,
+    bernoulli,  // a flag's draw: 1 (true) with the probability, else 0
+};
 
 // How the drawn quantity becomes the input's value.
 enum class Application {
@@ -33,11 +41,13 @@ struct Distribution {
     // normal, truncated_normal: mean and sigma; truncated_normal also lower
     // and upper. uniform: lower, upper. lognormal: median and log_sigma (the
     // standard deviation of ln q). triangular: lower, mode, upper. choice:
-    // values and weights (all weights 1 when empty).
+    // values and weights (all weights 1 when empty). bernoulli: probability
+    // (of 1).
     double mean = 0, sigma = 0;
     double lower = 0, upper = 0, mode = 0;
     double median = 0, log_sigma = 0;
     std::vector<double> values, weights;
+    double probability = 0;
 
     // q for the uniform u in (0, 1). The parameters must be valid(); the
     // result is finite for every u in (0, 1).

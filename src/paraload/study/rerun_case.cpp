@@ -2,7 +2,9 @@
 
 #include <bit>
 #include <cstdint>
+#include <variant>
 
+#include "paraload/input/access.hpp"
 #include "paraload/io/case/case_writer.hpp"
 #include "paraload/study/case_runner.hpp"
 #include "paraload/study/study_case.hpp"
@@ -36,12 +38,19 @@ std::string describe(const Distribution& d) {
         case DistributionKind::choice:
             return s + "(values " + list(d.values) +
                    (d.weights.empty() ? "" : ", weights " + list(d.weights)) + ")";
+        case DistributionKind::bernoulli:
+            return s + "(probability " + n(d.probability) + ")";
     }
     return s;
 }
 
-std::string drawn_note(const DispersedInput& in, double value, std::uint64_t index) {
+// `case_` holds the drawn values: a flag's note gives its word.
+std::string drawn_note(const DispersedInput& in, double value, std::uint64_t index,
+                       const Case& case_) {
     const std::string drawn = "drawn for case " + std::to_string(index) + ": ";
+    if (in.is_flag)
+        return drawn + std::get<std::string>(get_input(case_, in.path)) + " (" +
+               toml_number(value) + ") from " + describe(in.distribution);
     switch (in.application) {
         case Application::absolute:
             return drawn + toml_number(value) + " (SI) from " + describe(in.distribution);
@@ -119,12 +128,14 @@ RerunCase rerun_case(const StudyInfo& info, const CaseRow& row, const std::strin
     for (std::size_t k = 0; k < d.inputs.size(); ++k) {
         const DispersedInput& in = d.inputs[k];
         notes.inputs[written_under(in.path)].push_back(
-            drawn_note(in, row.inputs[k], row.case_index));
+            drawn_note(in, row.inputs[k], row.case_index, run.input));
         for (const LinkedInput& l : in.also)
             notes.inputs[written_under(l.path)].push_back(
                 "moved with " + in.path + " for case " + std::to_string(row.case_index) + ": " +
-                toml_number(linked_value(in, l, row.inputs[k])) +
-                (in.application == Application::factor ? " x the file's values" : " (SI)"));
+                (in.is_flag ? std::get<std::string>(get_input(run.input, l.path))
+                            : toml_number(linked_value(in, l, row.inputs[k])) +
+                                  (in.application == Application::factor ? " x the file's values"
+                                                                         : " (SI)")));
     }
     out.toml = write_case_toml(run, notes);
     return out;
