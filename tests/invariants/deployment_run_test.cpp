@@ -18,6 +18,7 @@
 #include "paraload/io/case/case_file.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_summary.hpp"
+#include "paraload/study/study_case.hpp"
 #include "paraload/tether/riser_kinematics.hpp"
 #include "text_file.hpp"
 
@@ -231,6 +232,28 @@ TEST(DeploymentRun, APackReleasedBeyondLineStretchIsRefused) {
                   std::string::npos)
             << m;
     }
+}
+
+TEST(DeploymentRun, ADeploymentInputIsDispersedOnlyFromThePacksRelease) {
+    // At line stretch the deployment's inputs do not act: refused by path,
+    // as the case reader refuses the keys.
+    const std::string dispersion =
+        "\n[dispersions.\"decelerator.opening.brake_force\"]\ndistribution = \"uniform\"\n"
+        "lower = \"100 lbf\"\nupper = \"900 lbf\"\n";
+    const std::string reefed =
+        read_text(std::string(PARALOAD_TEST_DATA) + "/../examples/reefed_main.toml");
+    try {
+        (void)study::read_study_case(reefed + dispersion, "reefed.toml");
+        FAIL() << "read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("decelerator.opening.start = \"pack_release\""),
+                  std::string::npos)
+            << e.what();
+    }
+    // From the pack's release it is an input like any other.
+    const study::StudyCase c = study::read_study_case(deployed_case() + dispersion, "d.toml");
+    ASSERT_EQ(c.dispersions.inputs.size(), 1u);
+    EXPECT_EQ(c.dispersions.inputs.front().path, "decelerator.opening.brake_force");
 }
 
 TEST(DeploymentRun, RunsUnderRk4AndTheListingsCallSequence) {

@@ -157,6 +157,9 @@ void expect_same_inputs(const Case& a, const Case& b) {
         ASSERT_EQ(r.table ? r.table->count(b) : 1, n) << r.path;
         for (std::size_t i = 0; i < n; ++i) {
             const std::string path = entry_path(r, i);
+            // An input the case does not have (a deployment's at line stretch).
+            EXPECT_EQ(input_absent(a, r, i), input_absent(b, r, i)) << path;
+            if (!input_absent(a, r, i).empty()) continue;
             EXPECT_TRUE(get_input(a, path) == get_input(b, path)) << path;
         }
     }

@@ -789,6 +789,15 @@ std::string input_absent(const Case& c, const InputRow& row, std::size_t index) 
                "] table (inflation by stages), found none";
     const std::size_t n = row.table->count(c);
     if (index < n) {
+        if (row.table == &kOpening && !c.decelerator.opening->starts_at_pack_release) {
+            // The deployment's keys act only from the pack's release.
+            const auto key = row.path.substr(row.path.rfind('.') + 1);
+            const auto& keys = pack_release_keys();
+            if (std::find(keys.begin(), keys.end(), key) != keys.end())
+                return "expected a case whose opening starts at the pack's release "
+                       "(decelerator.opening.start = \"pack_release\"), found one that "
+                       "starts at line stretch";
+        }
         for (std::size_t k = 0; k < trigger_value_rows().size(); ++k) {
             if (&row != &trigger_value_rows()[k]) continue;
             if (trigger_of(const_cast<Case&>(c), index, k) == nullptr)
