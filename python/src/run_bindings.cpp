@@ -24,27 +24,13 @@
 #include "paraload/run/plan.hpp"
 #include "paraload/run/run_control.hpp"
 #include "paraload/run/run_summary.hpp"
+#include "paraload/run/sequence.hpp"
 #include "paraload/run/time_series_recorder.hpp"
 
 namespace py = pybind11;
 
 namespace paraload::python {
 namespace {
-
-// The last accepted state, for a numerical failure's report (a copy of
-// twelve doubles a step).
-class LastState : public Recorder {
-  public:
-    void step(double t, const State& s, const Evaluation&) override {
-        time = t;
-        state = s;
-        seen = true;
-    }
-    bool wants_rows() const override { return false; }
-    double time = 0;
-    State state{};
-    bool seen = false;
-};
 
 struct RunArgs {
     RunOverrides overrides;
@@ -60,8 +46,8 @@ struct RunOut {
     bool failed = false;
     std::string failure_message;
     double failure_time = 0;
-    LastState last;
-    bool opening = false;  // inflation by stages: `--plots` draws the opening figure
+    EndStateRecorder last;  // the last accepted state, for a failure's report
+    bool opening = false;   // inflation by stages: `--plots` draws the opening figure
 };
 
 RunOut run_released(const PyCase& c, const RunArgs& a) {
@@ -135,10 +121,10 @@ py::dict to_python(const RunOut& r, bool listing) {
         f["message"] = r.failure_message;
         f["time"] = r.failure_time;
         py::dict state;
-        state["time"] = r.last.time;
-        state["forebody"] = body_dict(r.last.state.forebody);
-        state["decelerator"] = body_dict(r.last.state.decelerator);
-        f["state"] = r.last.seen ? py::object(state) : py::none();
+        state["time"] = r.last.time();
+        state["forebody"] = body_dict(r.last.state().forebody);
+        state["decelerator"] = body_dict(r.last.state().decelerator);
+        f["state"] = r.last.seen() ? py::object(state) : py::none();
         d["failure"] = f;
     } else {
         d["failure"] = py::none();

@@ -22,7 +22,8 @@ namespace paraload {
 // decelerator along the forebody's flight path at its speed, not turning).
 Case next_phase_case(const Case& next, double time, const BodyState& forebody);
 
-// Keeps the last accepted state of a run: where the next phase starts.
+// Keeps the last accepted state of a run: where the next phase starts (and
+// what a failed run's report shows).
 class EndStateRecorder : public Recorder {
   public:
     void step(double t, const State& s, const Evaluation&) override {
