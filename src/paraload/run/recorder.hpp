@@ -17,7 +17,6 @@
 #pragma once
 
 #include <span>
-
 #include <vector>
 
 #include "paraload/dynamics/equations_of_motion.hpp"

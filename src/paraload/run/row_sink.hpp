@@ -45,9 +45,7 @@ class RowSink {
     void sample_inside(double t1, At&& at) {
         for (double ts = next_sample(); ts < t1; ts = next_sample()) {
             const auto [s, e] = at(ts);
-            for (Sampler& sm : samplers_)
-                for (; sm.next < sm.times.size() && sm.times[sm.next] <= ts; ++sm.next)
-                    sm.recorder->sample(ts, s, e);
+            sample_due(ts, s, e);
         }
     }
 
@@ -65,9 +63,7 @@ class RowSink {
     void step(double t, const State& s, const Evaluation& e) {
         if (o_.observer && o_.observer->on_step) o_.observer->on_step(t, s, e);
         for (Recorder* rec : o_.recorders) rec->step(t, s, e);
-        for (Sampler& sm : samplers_)
-            for (; sm.next < sm.times.size() && sm.times[sm.next] <= t; ++sm.next)
-                sm.recorder->sample(t, s, e);
+        sample_due(t, s, e);
     }
 
     void row(double t, const State& s, const Evaluation& e, bool final) {
@@ -90,6 +86,13 @@ class RowSink {
     }
 
   private:
+    // Each sampler's chosen times up to t, answered with (t, s, e).
+    void sample_due(double t, const State& s, const Evaluation& e) {
+        for (Sampler& sm : samplers_)
+            for (; sm.next < sm.times.size() && sm.times[sm.next] <= t; ++sm.next)
+                sm.recorder->sample(t, s, e);
+    }
+
     const Model& m_;
     RunResult& r_;
     const RunOutputs& o_;
