@@ -58,37 +58,41 @@ class BasicDopri5Stepper {
     template <typename System>
     double try_step(System& system, const S& x, const S& dxdt, double t, double h, S& x_new,
                     S& dxdt_new) {
-        S err = zeros_like(x);
+        // Into the buffer the last kept step is not in (keep_step()).
+        tried_ = 1 - kept_;
+        Step& s = steps_[static_cast<std::size_t>(tried_)];
+        S& err = err_;  // every component written by the step
+        resize_like(err, x);
         resize_like(x_new, x);
         resize_like(dxdt_new, x);
-        stepper_.do_step(std::ref(system), x, dxdt, t, x_new, dxdt_new, h, err);
-        t_old_ = t;
-        t_new_ = t + h;
-        x_old_ = x;
-        d_old_ = dxdt;
-        x_new_ = x_new;
-        d_new_ = dxdt_new;
-        for (std::size_t i = 0; i < x_new.size(); ++i)
-            if (!std::isfinite(x_new[i]) || !std::isfinite(dxdt_new[i]) || !std::isfinite(err[i]))
-                return HUGE_VAL;
+        s.stepper.do_step(std::ref(system), x, dxdt, t, x_new, dxdt_new, h, err);
+        s.t_old = t;
+        s.t_new = t + h;
+        s.x_old = x;
+        s.d_old = dxdt;
+        s.x_new = x_new;
+        s.d_new = dxdt_new;
+        // A sum of finite numbers is finite unless it overflows, and any
+        // non-finite term makes it non-finite: one test for the usual case.
+        double sum = 0.;
+        for (std::size_t i = 0; i < x_new.size(); ++i) sum += x_new[i] + dxdt_new[i] + err[i];
+        if (!std::isfinite(sum))
+            for (std::size_t i = 0; i < x_new.size(); ++i)
+                if (!std::isfinite(x_new[i]) || !std::isfinite(dxdt_new[i]) ||
+                    !std::isfinite(err[i]))
+                    return HUGE_VAL;
         return norm(err, x, x_new);
     }
 
     // The state at time tau within the last step tried (4th-order
     // continuous extension; exact at both ends).
-    S state_at(double tau) const {
-        if (tau == t_new_) return x_new_;
-        if (tau == t_old_) return x_old_;
-        S out = zeros_like(x_old_);
-        stepper_.calc_state(tau, out, x_old_, d_old_, t_old_, x_new_, d_new_, t_new_);
-        return out;
-    }
-    double step_start() const { return t_old_; }
-    double step_end() const { return t_new_; }
+    S state_at(double tau) const { return tried().state_at(tau); }
+    double step_start() const { return tried().t_old; }
+    double step_end() const { return tried().t_new; }
 
-    // The last step's continuous extension (Odeint's is a quintic in theta)
+    // A step's continuous extension (Odeint's is a quintic in theta)
     // stored by its values at theta = 0, 1/5, ..., 1, so that it outlives
-    // the next try_step; reproduces state_at() to rounding.
+    // the step's buffer; reproduces state_at() to rounding.
     struct Segment {
         double t0 = 0, t1 = 0;
         std::array<S, 6> nodes{};
@@ -111,15 +115,16 @@ class BasicDopri5Stepper {
             return x;
         }
     };
-    Segment segment() const {
-        Segment s;
-        s.t0 = t_old_;
-        s.t1 = t_new_;
-        for (int i = 1; i < 5; ++i)
-            s.nodes[static_cast<std::size_t>(i)] = state_at(t_old_ + 0.2 * i * (t_new_ - t_old_));
-        s.nodes[0] = x_old_;
-        s.nodes[5] = x_new_;
-        return s;
+    // The last step tried.
+    Segment segment() const { return tried().segment(); }
+    // The last step tried is accepted. The steps tried after it go to the
+    // other buffer, so that once the next one is kept too, this one is
+    // previous_segment(): a maximum located across two accepted steps
+    // needs the earlier step's dense output, formed only when it does.
+    void keep_step() { kept_ = tried_; }
+    // The step kept before the last keep_step(), until the next try_step.
+    Segment previous_segment() const {
+        return steps_[static_cast<std::size_t>(1 - kept_)].segment();
     }
 
     // The next step size after an accepted step of size h with error norm err.
@@ -152,9 +157,35 @@ class BasicDopri5Stepper {
     BasicToleranceNorm<S> norm_;
     double facold_ = 1e-4;
     bool last_rejected_ = false;
-    boost::numeric::odeint::runge_kutta_dopri5<S> stepper_;
-    double t_old_ = 0, t_new_ = 0;
-    S x_old_{}, d_old_{}, x_new_{}, d_new_{};
+    // One tried step: Odeint's stepper holds its stages, which its
+    // continuous extension reads, so each buffer has its own.
+    struct Step {
+        boost::numeric::odeint::runge_kutta_dopri5<S> stepper;
+        double t_old = 0, t_new = 0;
+        S x_old{}, d_old{}, x_new{}, d_new{};
+        S state_at(double tau) const {
+            if (tau == t_new) return x_new;
+            if (tau == t_old) return x_old;
+            S out = zeros_like(x_old);
+            stepper.calc_state(tau, out, x_old, d_old, t_old, x_new, d_new, t_new);
+            return out;
+        }
+        Segment segment() const {
+            Segment s;
+            s.t0 = t_old;
+            s.t1 = t_new;
+            for (int i = 1; i < 5; ++i)
+                s.nodes[static_cast<std::size_t>(i)] = state_at(t_old + 0.2 * i * (t_new - t_old));
+            s.nodes[0] = x_old;
+            s.nodes[5] = x_new;
+            return s;
+        }
+    };
+    const Step& tried() const { return steps_[static_cast<std::size_t>(tried_)]; }
+    // Two buffers: the last kept step's and the one tried after it.
+    std::array<Step, 2> steps_{};
+    S err_{};
+    int tried_ = 0, kept_ = 1;
 };
 
 // The current model's: its 12 states (dynamics/packed_state.hpp) and layout.

@@ -31,12 +31,17 @@ class AmplificationMonitor {
     // Feeds one accepted state; returns true when the limit is exceeded.
     bool add(const RiserMode& mode, bool taut, double dt);
     double accumulated() const { return accumulated_; }
-    double last_amplification() const { return last_; }
+    // |R| at the last taut state fed.
+    double last_amplification() const;
 
   private:
     double limit_;
     double accumulated_ = 1.;
     double last_ = 0.;
+    // A clearly damped last mode (A left at 1): |R| formed only if asked for.
+    bool last_pending_ = false;
+    RiserMode last_mode_{};
+    double last_dt_ = 0.;
 };
 
 }  // namespace paraload

@@ -208,6 +208,13 @@ class BasicRos34pw2Stepper {
         }
     };
     Segment segment() const { return {t_old_, t_new_, x_old_, d_old_, x_new_, d_new_}; }
+    // The last step tried is accepted; the one kept before it is then
+    // previous_segment() (as BasicDopri5Stepper's).
+    void keep_step() {
+        kept_index_ ^= 1;
+        kept_[kept_index_] = segment();
+    }
+    Segment previous_segment() const { return kept_[kept_index_ ^ 1]; }
 
     // Gustafsson's predictive controller (Hairer & Wanner IV.8, (8.21)).
     double after_accept(double h, double err) {
@@ -305,6 +312,8 @@ class BasicRos34pw2Stepper {
     double h_accepted_ = 0, err_accepted_ = 1e-2;
     double t_old_ = 0, t_new_ = 0;
     S x_old_{}, d_old_{}, x_new_{}, d_new_{};
+    std::array<Segment, 2> kept_{};  // the last two kept steps (keep_step())
+    std::size_t kept_index_ = 0;
 };
 
 // The current model's: its 12 states (dynamics/packed_state.hpp) and layout.

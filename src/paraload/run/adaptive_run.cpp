@@ -25,13 +25,15 @@
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
 #include "paraload/run/run_limits.hpp"
+#include "paraload/run/step_checks.hpp"
 
 namespace paraload::run_internal {
 namespace {
 
 // The run with either adaptive stepper (Dopri5Stepper, Ros34pw2Stepper):
-// both give try_step, state_at, segment, after_accept/after_reject/restart,
-// norm and kOrder; the rest of the run is the same code.
+// both give try_step, state_at, segment, keep_step/previous_segment,
+// after_accept/after_reject/restart, norm and kOrder; the rest of the run is
+// the same code.
 template <typename Stepper>
 class AdaptiveRun {
   public:
@@ -50,6 +52,9 @@ class AdaptiveRun {
           opening_(m) {
         rcs_active_ = m.options.reaction_control && rcs_params_.max_torque != 0.;
     }
+
+    AdaptiveRun(const AdaptiveRun&) = delete;
+    AdaptiveRun& operator=(const AdaptiveRun&) = delete;
 
     void run();
 
@@ -73,8 +78,7 @@ class AdaptiveRun {
     }
     static const char* fault_of(const Evaluation& e) {
         if (e.singular) return "the forebody's mass matrix is singular";
-        if (const char* q = non_finite(e)) return q;
-        return nullptr;
+        return first_non_finite(e);
     }
 
     // What a step can find inside it: switching functions of the state
@@ -108,7 +112,7 @@ class AdaptiveRun {
     void accept(double t1, const StateVector& x1, const Evaluation& e1, const StateVector& d1);
     void observe_state();
     void print_due();
-    bool record_tether_events(const Evaluation& from, const Evaluation& to, double t);
+    bool record_tether_events(const TetherMode& from, const TetherMode& to, double t);
     void hop(double after);
     bool end_at_near_side(const Detection& d);
     static constexpr int kMaxAttempts = 8;
@@ -183,20 +187,36 @@ class AdaptiveRun {
     // The current, accepted state.
     double t_ = 0;
     StateVector x_{}, dxdt_{};
-    Evaluation e_{};
+    // The current evaluation and the buffer the step's stages go to,
+    // swapped when a step is accepted: its last stage is the evaluation at
+    // its end, which becomes the current one without a copy.
+    std::array<Evaluation, 2> evaluations_{};
+    Evaluation* current_ = &evaluations_[0];
+    Evaluation* stage_ = &evaluations_[1];
+    Evaluation& e() { return *current_; }
+    const Evaluation& e() const { return *current_; }
     double h_ = 0;
     bool ended_ = false;
     // Stage evaluations of the step being tried that need reporting.
     std::vector<std::pair<double, Evaluation>> flagged_;
     const char* stage_fault_ = nullptr;
-    Evaluation stage_{};
-    // The last accepted states with their steps' dense output, for the peak.
+    // The last three accepted states with no event between them, for the
+    // peak; the steps that ended at the last two are the stepper's current
+    // and previous segments.
     struct PeakSample {
         double t;
         double tension;
-        typename Stepper::Segment segment;  // the step that ended at t
     };
-    std::vector<PeakSample> samples_;
+    std::array<PeakSample, 3> samples_{};
+    std::size_t sample_count_ = 0;
+    void add_sample(double t, double tension) {
+        if (sample_count_ == samples_.size()) {
+            samples_[0] = samples_[1];
+            samples_[1] = samples_[2];
+            --sample_count_;
+        }
+        samples_[sample_count_++] = {t, tension};
+    }
     // A located event the next step ends at.
     struct Target {
         bool active = false;
@@ -277,12 +297,14 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
             state_fn(g, found_of(w), due_before, due_after);
         }
     }
-    // The riser and the bridle: from evaluations on the dense output.
-    Evaluation probe{};
+    // The riser and the bridle: from evaluations on the dense output (the
+    // probe made only when one is needed).
+    std::optional<Evaluation> probe;
     auto probe_at = [&](double t) -> const Evaluation& {
-        eval(t, stepper_.state_at(t), probe, st.event_evaluations);
-        diag_.check(t, probe);
-        return probe;
+        if (!probe) probe.emplace();
+        eval(t, stepper_.state_at(t), *probe, st.event_evaluations);
+        diag_.check(t, *probe);
+        return *probe;
     };
     // The opening's state triggers (a disreef by altitude, q or load): they
     // fire on a rise through zero from below within the step.
@@ -324,8 +346,8 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
 
 template <typename Stepper>
 void AdaptiveRun<Stepper>::observe_state() {
-    update_peak(t_, e_.tether.tension);
-    sink_.step(t_, unpack(x_), e_);
+    update_peak(t_, e().tether.tension);
+    sink_.step(t_, unpack(x_), e());
 }
 
 // Rows due at the current time (within the schedule's rounding), from the
@@ -333,7 +355,7 @@ void AdaptiveRun<Stepper>::observe_state() {
 template <typename Stepper>
 void AdaptiveRun<Stepper>::print_due() {
     while (prints_.next() <= t_ + prints_.tolerance()) {
-        add_block(t_, x_, e_);
+        add_block(t_, x_, e());
         prints_.advance();
     }
 }
@@ -345,10 +367,10 @@ void AdaptiveRun<Stepper>::print_due() {
 // says it may exceed the peak so far.
 template <typename Stepper>
 void AdaptiveRun<Stepper>::refine_peak() {
-    if (!set_.locate_peak_tension || samples_.size() < 3) return;
-    const PeakSample& a = samples_[samples_.size() - 3];
-    const PeakSample& b = samples_[samples_.size() - 2];
-    const PeakSample& c = samples_[samples_.size() - 1];
+    if (!set_.locate_peak_tension || sample_count_ < 3) return;
+    const PeakSample& a = samples_[0];
+    const PeakSample& b = samples_[1];
+    const PeakSample& c = samples_[2];
     if (!(b.tension >= a.tension && b.tension >= c.tension && b.tension > 0.)) return;
     // The parabola through the three samples, at its vertex.
     const double h1 = b.t - a.t, h2 = c.t - b.t;
@@ -361,9 +383,12 @@ void AdaptiveRun<Stepper>::refine_peak() {
     }
     if (estimate < result_.peak_tension * (1. - 1e-3)) return;
     IntegratorStats& st = result_.stats;
+    // The steps that ended at b and at c, kept in that order (accept()).
+    const typename Stepper::Segment to_b = stepper_.previous_segment();
+    const typename Stepper::Segment to_c = stepper_.segment();
     Evaluation probe{};
     auto negative_tension = [&](double t) {
-        const StateVector x = t <= b.t ? b.segment.at(t) : c.segment.at(t);
+        const StateVector x = t <= b.t ? to_b.at(t) : to_c.at(t);
         eval(t, x, probe, st.peak_evaluations);
         diag_.check(t, probe);
         return fault_of(probe) ? 0. : -probe.tether.tension;
@@ -376,17 +401,17 @@ void AdaptiveRun<Stepper>::refine_peak() {
 
 template <typename Stepper>
 void AdaptiveRun<Stepper>::restart() {
-    samples_.clear();
-    eval(t_, x_, e_, result_.stats.step_evaluations);
-    diag_.check(t_, e_);
-    dxdt_ = derivative(unpack(x_), e_.acceleration);
+    sample_count_ = 0;
+    eval(t_, x_, e(), result_.stats.step_evaluations);
+    diag_.check(t_, e());
+    dxdt_ = derivative(unpack(x_), e().acceleration);
     stepper_.restart();
 }
 
 template <typename Stepper>
 void AdaptiveRun<Stepper>::apply_state_event(Found what, int event) {
     if (what == Found::opening) {
-        opening_.fire(event, t_, unpack(x_), e_, result_.events, true);
+        opening_.fire(event, t_, unpack(x_), e(), result_.events, true);
         restart();
         return;
     }
@@ -404,11 +429,11 @@ void AdaptiveRun<Stepper>::switch_reaction_control(ReactionControlSwitch w) {
     restart();
 }
 
-// The riser and bridle events between two evaluations, at time t.
+// The riser and bridle events between two tether modes, at time t.
 template <typename Stepper>
-bool AdaptiveRun<Stepper>::record_tether_events(const Evaluation& from, const Evaluation& to,
+bool AdaptiveRun<Stepper>::record_tether_events(const TetherMode& from, const TetherMode& to,
                                                 double t) {
-    return tether_events(tether_mode(from), tether_mode(to), t, true, result_.events);
+    return tether_events(from, to, t, true, result_.events);
 }
 
 // From the accepted state just before a located riser or bridle event,
@@ -416,7 +441,7 @@ bool AdaptiveRun<Stepper>::record_tether_events(const Evaluation& from, const Ev
 // its first time on the far side; the integration restarts there.
 template <typename Stepper>
 void AdaptiveRun<Stepper>::hop(double after) {
-    const Evaluation before = e_;
+    const TetherMode before = tether_mode(e());
     if (after > t_) {
         StateVector xb = x_;
         for (std::size_t i = 0; i < xb.size(); ++i) xb[i] += (after - t_) * dxdt_[i];
@@ -426,12 +451,12 @@ void AdaptiveRun<Stepper>::hop(double after) {
         if (fault_of(eb)) return;
         t_ = after;
         x_ = xb;
-        e_ = eb;
-        dxdt_ = derivative(unpack(x_), e_.acceleration);
+        e() = eb;
+        dxdt_ = derivative(unpack(x_), e().acceleration);
         observe_state();
     }
-    samples_.clear();
-    if (record_tether_events(before, e_, t_)) stepper_.restart();
+    sample_count_ = 0;
+    if (record_tether_events(before, tether_mode(e()), t_)) stepper_.restart();
 }
 
 // A step whose end is already across a riser or bridle event located
@@ -448,8 +473,8 @@ bool AdaptiveRun<Stepper>::end_at_near_side(const Detection& d) {
     const StateVector xb = stepper_.state_at(d.before);
     Evaluation eb{};
     eval(d.before, xb, eb, result_.stats.event_evaluations);
-    if (fault_of(eb) || riser_slack(eb) != riser_slack(e_) ||
-        eb.tether.configuration != e_.tether.configuration)
+    if (fault_of(eb) || riser_slack(eb) != riser_slack(e()) ||
+        eb.tether.configuration != e().tether.configuration)
         return false;
     accept(d.before, xb, eb, derivative(unpack(xb), eb.acceleration));
     hop(d.after);
@@ -473,7 +498,7 @@ void AdaptiveRun<Stepper>::finish(EndReason why) {
     print_due();
     result_.end_reason = why;
     result_.events.push_back(end_event(why, t_, rc_, true));
-    add_block(t_, x_, e_, true);
+    add_block(t_, x_, e(), true);
     ended_ = true;
 }
 
@@ -512,17 +537,20 @@ void AdaptiveRun<Stepper>::accept(double t1, const StateVector& x1, const Evalua
         return std::pair<State, Evaluation>{unpack(xs), es};
     });
     for (const auto& [ts, ev] : flagged_) diag_.check(ts, ev);
-    const bool same_piece =
-        !riser_slack(e_) && !riser_slack(e1) && e_.tether.configuration == e1.tether.configuration;
-    if (!same_piece) samples_.clear();
-    if (samples_.empty()) samples_.push_back({t_, e_.tether.tension, {}});
+    const bool same_piece = !riser_slack(e()) && !riser_slack(e1) &&
+                            e().tether.configuration == e1.tether.configuration;
+    if (!same_piece) sample_count_ = 0;
+    if (sample_count_ == 0) add_sample(t_, e().tether.tension);
+    stepper_.keep_step();
     t_ = t1;
     x_ = x1;
-    e_ = e1;
+    if (&e1 == stage_)
+        std::swap(current_, stage_);  // the step's last stage is the new current one
+    else
+        e() = e1;
     dxdt_ = d1;
     if (same_piece && set_.locate_peak_tension) {
-        samples_.push_back({t_, e_.tether.tension, stepper_.segment()});
-        if (samples_.size() > 3) samples_.erase(samples_.begin());
+        add_sample(t_, e().tether.tension);
         refine_peak();
     }
     observe_state();
@@ -543,13 +571,13 @@ void AdaptiveRun<Stepper>::run() {
         if (auto ev = reaction_control_event(t_, {}, rcs_, rcs_params_, true))
             result_.events.push_back(*ev);
     }
-    eval(t_, x_, e_, st.step_evaluations);
-    diag_.check(t_, e_);
-    dxdt_ = derivative(unpack(x_), e_.acceleration);
+    eval(t_, x_, e(), st.step_evaluations);
+    diag_.check(t_, e());
+    dxdt_ = derivative(unpack(x_), e().acceleration);
     observe_state();
     print_due();
-    if (const char* f = fault_of(e_)) {
-        fail(t_, e_.singular ? "singular-matrix" : "non-finite", f);
+    if (const char* f = fault_of(e())) {
+        fail(t_, e().singular ? "singular-matrix" : "non-finite", f);
     } else if (past_ground(x_) || t_ >= rc_.end_time) {
         finish(past_ground(x_) ? EndReason::end_altitude : EndReason::end_time);
     }
@@ -586,11 +614,11 @@ void AdaptiveRun<Stepper>::run() {
     struct StageSystem {
         AdaptiveRun& run;
         void operator()(const StateVector& xv, StateVector& dxdt, double ts) {
-            run.eval(ts, xv, run.stage_, run.result_.stats.step_evaluations);
-            if (!run.stage_fault_) run.stage_fault_ = fault_of(run.stage_);
-            if (run.stage_.out_of_range || !run.stage_.tether.converged)
-                run.flagged_.emplace_back(ts, run.stage_);
-            dxdt = derivative(unpack(xv), run.stage_.acceleration);
+            Evaluation& e = *run.stage_;
+            run.eval(ts, xv, e, run.result_.stats.step_evaluations);
+            if (!run.stage_fault_) run.stage_fault_ = fault_of(e);
+            if (e.out_of_range || !e.tether.converged) run.flagged_.emplace_back(ts, e);
+            dxdt = derivative(unpack(xv), e.acceleration);
         }
         void differenced(const StateVector& xv, StateVector& dxdt, double ts) {
             Evaluation e{};
@@ -643,10 +671,11 @@ void AdaptiveRun<Stepper>::run() {
             continue;
         }
         const double t1 = landing ? stop : t_ + h;
-        const Evaluation e1 = stage_;
+        // The evaluation at the step's end, until accept() makes it the current one.
+        const Evaluation& e1 = *stage_;
         // Events inside the step?
         dwell_needed_ = false;
-        const Detection d = detect(t_, x_, e_, t1, x1, e1);
+        const Detection d = detect(t_, x_, e(), t1, x1, e1);
         const double dwell_end = t_ + kDwellTolerances * tol;
         if (dwell_needed_ && t1 > dwell_end && (d.what == Found::none || d.before > dwell_end)) {
             target_ = {true, Found::none, dwell_end, dwell_end, 1, -1};
@@ -691,18 +720,21 @@ void AdaptiveRun<Stepper>::run() {
         const Target reached = target_;
         if (on_target || d.what != Found::none) target_ = {};
         if (tether_event && end_at_near_side(d)) continue;
-        const Evaluation e0 = e_;
+        const TetherMode mode0 = tether_mode(e());
         accept(t1, x1, e1, d1);
-        if (const std::string bound = out_of_bounds(unpack(x_), e_); !bound.empty()) {
-            fail(t_, "state-out-of-bounds", out_of_bounds_message(bound));
-            break;
+        if (beyond_bounds(x_, e())) {
+            if (const std::string bound = out_of_bounds(unpack(x_), e()); !bound.empty()) {
+                fail(t_, "state-out-of-bounds", out_of_bounds_message(bound));
+                break;
+            }
         }
         const Found what = d.what != Found::none ? d.what : on_target ? reached.what : Found::none;
         if (what == Found::riser || what == Found::bridle) {
             if (d.what != Found::none) {
                 // The step ends at the event (within tolerance), or gave up
                 // stepping to it: this evaluation is already on the far side.
-                if (record_tether_events(e0, e_, std::min(t_, d.after))) stepper_.restart();
+                if (record_tether_events(mode0, tether_mode(e()), std::min(t_, d.after)))
+                    stepper_.restart();
             } else {
                 hop(reached.after);
             }
@@ -713,7 +745,7 @@ void AdaptiveRun<Stepper>::run() {
             apply_state_event(what, d.what != Found::none ? d.event : reached.event);
         }
         // The opening's time events reached (cutters, the drag area's corners).
-        if (opening_.apply_due(t_, unpack(x_), e_, false, result_.events, true)) restart();
+        if (opening_.apply_due(t_, unpack(x_), e(), false, result_.events, true)) restart();
         // Known stops reached.
         while (next_stop_index_ < stops_.size() && stops_[next_stop_index_].time <= t_) {
             const Stop& s = stops_[next_stop_index_++];

@@ -23,6 +23,7 @@
 #include "paraload/run/run_diagnostics.hpp"
 #include "paraload/run/run_events.hpp"
 #include "paraload/run/run_limits.hpp"
+#include "paraload/run/step_checks.hpp"
 
 namespace paraload::run_internal {
 namespace {
@@ -221,23 +222,26 @@ RunResult run_fixed_step(const Model& m, int run_number, const IntegratorSetting
             was = mode;
             was_rcs = rcs;
         }
-        diag.check(ts, ev);
+        if (may_need_diagnostic(ev)) diag.check(ts, ev);
         if (faulted) return;
         if (ev.singular) {
             faulted = true;
             fault_code = "singular-matrix";
             fault = "the forebody's mass matrix is singular";
-        } else if (const char* q = non_finite(ev)) {
+        } else if (const char* q = first_non_finite(ev)) {
             faulted = true;
             fault_code = "non-finite";
             fault = std::string(q) + " is not finite";
-        } else if (at_accepted_state && !(bound = out_of_bounds(st, ev)).empty()) {
+        } else if (at_accepted_state && beyond_bounds(pack(st), ev) &&
+                   !(bound = out_of_bounds(st, ev)).empty()) {
             faulted = true;
             fault_code = "state-out-of-bounds";
             fault = out_of_bounds_message(bound);
-        } else if (at_accepted_state && !final_block && stability != Rk4Stability::off) {
+        } else if (at_accepted_state && !final_block && stability != Rk4Stability::off &&
+                   !riser_slack(ev)) {
+            // A slack riser neither grows nor damps the mode (AmplificationMonitor).
             const RiserMode mode = riser_mode(m, ev);
-            if (monitor.add(mode, !riser_slack(ev), dt)) {
+            if (monitor.add(mode, true, dt)) {
                 const std::string what = rk4_unstable_message(
                     mode, dt, monitor.last_amplification(), monitor.accumulated());
                 if (stability == Rk4Stability::stop) {

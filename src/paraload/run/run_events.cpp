@@ -6,12 +6,6 @@
 #include "paraload/run/run_diagnostics.hpp"
 
 namespace paraload::run_internal {
-double riser_stretch(const Evaluation& e) {
-    return e.tether.riser.LT - e.tether.unstretched_length;
-}
-bool riser_slack(const Evaluation& e) {
-    return riser_stretch(e) < 0.;
-}
 
 namespace {
 

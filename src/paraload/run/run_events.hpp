@@ -20,9 +20,14 @@
 
 namespace paraload::run_internal {
 
-// LT - LT0: negative when the riser is slack.
-double riser_stretch(const Evaluation& e);
-bool riser_slack(const Evaluation& e);
+// LT - LT0: negative when the riser is slack (inline: both drivers ask at
+// every step).
+inline double riser_stretch(const Evaluation& e) {
+    return e.tether.riser.LT - e.tether.unstretched_length;
+}
+inline bool riser_slack(const Evaluation& e) {
+    return riser_stretch(e) < 0.;
+}
 
 Event riser_event(double t, bool slack, bool located);
 Event bridle_event(double t, BridleConfiguration to, bool located);
@@ -44,8 +49,8 @@ bool tether_events(const TetherMode& from, const TetherMode& to, double t, bool 
 double bridle_switching(const Evaluation& e, BridleConfiguration from, BridleConfiguration to);
 
 // The run's end: the altitude's switching function HHH - Z (positive past
-// the ground), whether a state is past either end, and the end's Event
-// ("Z = HHH" located, "Z < HHH" at a step; "T = TTT", "T > TTT").
+// the ground: a state is past the ground where it is > 0), and the end's
+// Event ("Z = HHH" located, "Z < HHH" at a step; "T = TTT", "T > TTT").
 double end_altitude_switching(const RunControl& rc, double altitude);
 Event end_event(EndReason why, double t, const RunControl& rc, bool located);
 // The event a change of the reaction control's state is, if any.
