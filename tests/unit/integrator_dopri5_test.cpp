@@ -10,6 +10,7 @@
 #include "paraload/integrate/event_location.hpp"
 #include "paraload/integrate/integrator_settings.hpp"
 #include "paraload/integrate/rk4_stability.hpp"
+#include "paraload/integrate/ros34pw2_stepper.hpp"
 
 namespace paraload {
 namespace {
@@ -91,6 +92,40 @@ TEST(IntegratorDopri5, DenseOutputIsExactAtTheEndsAndAccurateInside) {
     EXPECT_LT(worst_seg, 1e-14);
 }
 
+// The step kept before the last one stays readable while later steps are
+// tried (rejected or not): previous_segment() is, to the bit, what
+// segment() gave right after that step was tried.
+template <typename Stepper>
+void previous_segment_survives_later_tries() {
+    Stepper stepper(1e-6, 1e-6);
+    Oscillator f;
+    StateVector x = exact(0), dxdt{}, x1{}, d1{};
+    f(x, dxdt, 0.);
+    stepper.try_step(f, x, dxdt, 0., 0.05, x1, d1);
+    stepper.keep_step();
+    const typename Stepper::Segment first = stepper.segment();
+    x = x1;
+    dxdt = d1;
+    stepper.try_step(f, x, dxdt, 0.05, 0.5, x1, d1);  // tried, not kept
+    stepper.try_step(f, x, dxdt, 0.05, 0.04, x1, d1);
+    const typename Stepper::Segment second = stepper.segment();
+    stepper.keep_step();
+    for (const double t : {0.01, 0.025, 0.049}) {
+        EXPECT_EQ(stepper.previous_segment().at(t), first.at(t)) << "t = " << t;
+        EXPECT_NE(stepper.previous_segment().at(t), second.at(t)) << "t = " << t;
+    }
+    for (const double t : {0.06, 0.08})
+        EXPECT_EQ(stepper.segment().at(t), second.at(t)) << "t = " << t;
+}
+
+TEST(IntegratorDopri5, PreviousSegmentSurvivesLaterTries) {
+    previous_segment_survives_later_tries<Dopri5Stepper>();
+}
+
+TEST(IntegratorRos34pw2, PreviousSegmentSurvivesLaterTries) {
+    previous_segment_survives_later_tries<Ros34pw2Stepper>();
+}
+
 TEST(IntegratorDopri5, RejectsAStepTooLargeAndShrinksIt) {
     Dopri5Stepper stepper(1e-8, 1e-8);
     Oscillator f;
@@ -168,6 +203,24 @@ TEST(IntegratorRk4Stability, MonitorAccumulatesOverTautStepsOnly) {
     for (int i = 0; i < 20 && !stopped; ++i) stopped = monitor.add(mode, true, 0.03);
     EXPECT_TRUE(stopped);
     EXPECT_GT(monitor.accumulated(), 10.);
+}
+
+// While A = 1 a clearly damped mode leaves it at 1 without forming |R|;
+// asked for, |R| is the same number as rk4_mode_amplification()'s, and
+// a limit below 1 still stops at the first taut state.
+TEST(IntegratorRk4Stability, MonitorDefersRButNotItsValue) {
+    const RiserMode damped{4e6, 8e3, 1. / 400.};  // zeta = 0.1, omega = 100 rad/s
+    AmplificationMonitor monitor(10.);
+    EXPECT_FALSE(monitor.add(damped, true, 0.005));
+    EXPECT_EQ(monitor.accumulated(), 1.);
+    EXPECT_EQ(monitor.last_amplification(), rk4_mode_amplification(damped, 0.005));
+    EXPECT_LT(monitor.last_amplification(), 1.);
+    const RiserMode overdamped{4e6, 4e5, 1. / 400.};  // real eigenvalues
+    EXPECT_FALSE(monitor.add(overdamped, true, 0.001));
+    EXPECT_EQ(monitor.last_amplification(), rk4_mode_amplification(overdamped, 0.001));
+    AmplificationMonitor strict(0.5);
+    EXPECT_TRUE(strict.add(damped, true, 0.005));
+    EXPECT_EQ(strict.last_amplification(), rk4_mode_amplification(damped, 0.005));
 }
 
 TEST(IntegratorSettingsTest, DefaultsAndProblems) {

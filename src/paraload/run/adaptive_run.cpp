@@ -234,7 +234,10 @@ double AdaptiveRun<Stepper>::next_stop() const {
     if (next_stop_index_ < stops_.size()) stop = std::min(stop, stops_[next_stop_index_].time);
     if (rcs_active_) stop = std::min(stop, reaction_control_off_time(rcs_, rcs_params_));
     if (target_.active) stop = std::min(stop, target_.time);
-    return std::min(stop, opening_.next_time());
+    // Without an opening there are no opening events (the calls skipped
+    // here and below make a State for nothing).
+    if (opening_.active()) stop = std::min(stop, opening_.next_time());
+    return stop;
 }
 
 template <typename Stepper>
@@ -308,7 +311,7 @@ auto AdaptiveRun<Stepper>::detect(double t0, const StateVector& x0, const Evalua
     };
     // The opening's state triggers (a disreef by altitude, q or load): they
     // fire on a rise through zero from below within the step.
-    for (const int i : opening_.state_triggers()) {
+    for (const int i : opening_.active() ? opening_.state_triggers() : std::vector<int>{}) {
         const double ga = opening_.switching(i, t0, unpack(x0), e0);
         const double gb = opening_.switching(i, t1, unpack(x1), e1);
         if (!(ga < 0. && gb >= 0.)) continue;
@@ -745,7 +748,9 @@ void AdaptiveRun<Stepper>::run() {
             apply_state_event(what, d.what != Found::none ? d.event : reached.event);
         }
         // The opening's time events reached (cutters, the drag area's corners).
-        if (opening_.apply_due(t_, unpack(x_), e(), false, result_.events, true)) restart();
+        if (opening_.active() &&
+            opening_.apply_due(t_, unpack(x_), e(), false, result_.events, true))
+            restart();
         // Known stops reached.
         while (next_stop_index_ < stops_.size() && stops_[next_stop_index_].time <= t_) {
             const Stop& s = stops_[next_stop_index_++];

@@ -68,10 +68,6 @@ double bridle_switching(const Evaluation& e, BridleConfiguration from, BridleCon
     return e.tether.configuration == from ? d : -d;
 }
 
-double end_altitude_switching(const RunControl& rc, double altitude) {
-    return rc.end_altitude - altitude;
-}
-
 Event end_event(EndReason why, double t, const RunControl& rc, bool located) {
     if (why == EndReason::end_altitude)
         return {t, EventKind::end_altitude,

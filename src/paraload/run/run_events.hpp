@@ -51,7 +51,9 @@ double bridle_switching(const Evaluation& e, BridleConfiguration from, BridleCon
 // The run's end: the altitude's switching function HHH - Z (positive past
 // the ground: a state is past the ground where it is > 0), and the end's
 // Event ("Z = HHH" located, "Z < HHH" at a step; "T = TTT", "T > TTT").
-double end_altitude_switching(const RunControl& rc, double altitude);
+inline double end_altitude_switching(const RunControl& rc, double altitude) {
+    return rc.end_altitude - altitude;
+}
 Event end_event(EndReason why, double t, const RunControl& rc, bool located);
 // The event a change of the reaction control's state is, if any.
 std::optional<Event> reaction_control_event(double t, const ReactionControlState& from,
