@@ -6,15 +6,6 @@
 #include "paraload/run/run_diagnostics.hpp"
 
 namespace paraload::run_internal {
-double riser_stretch(const Evaluation& e) {
-    // While the pack deploys the riser is paying out, not in the model: its
-    // end is the opening's line-stretch event, not a sign change here.
-    if (e.deployment.active) return -1.;
-    return e.tether.riser.LT - e.tether.unstretched_length;
-}
-bool riser_slack(const Evaluation& e) {
-    return riser_stretch(e) < 0.;
-}
 
 namespace {
 
@@ -75,10 +66,6 @@ double bridle_switching(const Evaluation& e, BridleConfiguration from, BridleCon
                                            : std::fabs(pull_off_angle(w) + sector_limit1(w));
     const double d = std::max(distance, 1e-300);
     return e.tether.configuration == from ? d : -d;
-}
-
-double end_altitude_switching(const RunControl& rc, double altitude) {
-    return rc.end_altitude - altitude;
 }
 
 Event end_event(EndReason why, double t, const RunControl& rc, bool located) {
