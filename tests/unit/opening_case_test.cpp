@@ -163,8 +163,9 @@ TEST(OpeningCase, BadInputsAreRefusedWithLineAndKey) {
          "mm (such as \"50 ft\") in [-1000, 1000] m, found 2000 m"},
         // The deployment's keys: only from the pack's release.
         {"include_enclosed_air = true", "include_enclosed_air = true\nbrake_force = \"500 lbf\"",
-         "r.toml:line 63: decelerator.opening.brake_force: expected no deployment input when the "
-         "run starts at line stretch (set start = \"pack_release\""},
+         "r.toml:line 63: decelerator.opening.brake_force: expected a case whose opening starts at "
+         "the pack's release (decelerator.opening.start = \"pack_release\"), found one that starts "
+         "at line stretch"},
         {"include_enclosed_air = true", "include_enclosed_air = true\nstart = \"release\"",
          "r.toml:line 63: decelerator.opening.start: expected \"line_stretch\" (the riser just "
          "taut, the 1973 start) or \"pack_release\""},

@@ -63,13 +63,14 @@ void deployment_tether(const Model& m, const State& s, const Attitudes& att, dou
     o.line_tension = r.line_tension;
     o.pull_x = r.on_forebody.x;
     o.pull_z = r.on_forebody.z;
+    o.attach = k;
     // The pack's accelerations, until the forebody's are known.
     out.acceleration.decelerator = {r.derivative.x_rate, r.derivative.z_rate, 0.};
 }
 
 void deployment_accelerations(const Model& m, const State& s, Evaluation& out) {
     const Forebody& fb = m.input.forebody;
-    const AttachKinematics k = attach_kinematics(m, s.forebody);
+    const AttachKinematics& k = out.deployment.attach;
     const double fx = out.deployment.pull_x, fz = out.deployment.pull_z;
     // The forebody, eq. 91, with the line's pull at the attach point in
     // place of the riser's: its generalized moment is F . d(attach)/d(theta).

@@ -19,16 +19,6 @@ namespace paraload {
 
 struct Evaluation;
 
-// The deployment's quantities in an evaluation (active only while deploying).
-struct DeploymentSample {
-    bool active = false;
-    double payout_length = 0;       // attach point to pack [m]
-    double payout_rate = 0;         // [m/s]
-    double pack_mass = 0;           // canopy and the lines still in the pack [kg]
-    double line_tension = 0;        // F_b + mu s'^2 at the attach point [N]
-    double pull_x = 0, pull_z = 0;  // the line's force on the forebody [N]
-};
-
 // The riser's attach point on the forebody (the bridle's unstretched
 // confluence point A0BAR, B0BAR), its velocity, and its derivatives in the
 // forebody's pitch: d(x, z)/d(theta).
@@ -37,6 +27,17 @@ struct AttachKinematics {
     double dx_dpitch = 0, dz_dpitch = 0;
 };
 AttachKinematics attach_kinematics(const Model& m, const BodyState& forebody);
+
+// The deployment's quantities in an evaluation (active only while deploying).
+struct DeploymentSample {
+    bool active = false;
+    double payout_length = 0;       // attach point to pack [m]
+    double payout_rate = 0;         // [m/s]
+    double pack_mass = 0;           // canopy and the lines still in the pack [kg]
+    double line_tension = 0;        // F_b + mu s'^2 at the attach point [N]
+    double pull_x = 0, pull_z = 0;  // the line's force on the forebody [N]
+    AttachKinematics attach{};      // where it pulls
+};
 
 // The state at release: the forebody as given; the pack `initial_payout`
 // behind the attach point along the decelerator's initial pitch, moving at

@@ -213,7 +213,7 @@ FlightSample flight_sample(const State& state, const Evaluation& e) {
 }
 
 OpeningState opening_start(const Model& m, double t, const State& s) {
-    if (m.deployment) return start_at_pack_release(*m.opening);
+    if (m.deployment) return start_at_pack_release();
     const double pitch = s.decelerator.pitch;
     const AtmosphereSample air = air_at(m, s.decelerator.z);
     const FlightCondition fc = flight_condition(

@@ -28,14 +28,15 @@ void use_listing_degrees(Case& c) {
             for (double& a : tab->alpha) a *= f;
 }
 
-// The pack's deployment from the case's opening and the model's geometry;
-// throws InputError when the pack starts beyond line stretch.
+// "83.3551": a length in a message.
 std::string metres(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.6g", v);
     return b;
 }
 
+// The pack's deployment from the case's opening and the model's geometry;
+// throws InputError when the pack starts beyond line stretch.
 void add_deployment(Model& m) {
     const OpeningModel& o = *m.input.decelerator.opening;
     Deployment d;

@@ -61,7 +61,7 @@ OpeningState start_at_line_stretch(const OpeningSequence& seq, double t,
     return s;
 }
 
-OpeningState start_at_pack_release(const OpeningSequence&) {
+OpeningState start_at_pack_release() {
     OpeningState s;
     s.phase = OpeningPhase::deploying;
     return s;

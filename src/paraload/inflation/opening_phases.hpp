@@ -64,7 +64,7 @@ OpeningState start_at_line_stretch(const OpeningSequence& sequence, double t,
                                    const FlightSample& sample);
 
 // The pack just released: deploying to line stretch.
-OpeningState start_at_pack_release(const OpeningSequence& sequence);
+OpeningState start_at_pack_release();
 
 // The events armed in `state`'s phase. They refer to `sequence`, which must
 // outlive them.

@@ -63,6 +63,15 @@ InputAccess grid_at() {
     return a;
 }
 
+// The keys of [decelerator.opening] that act only from the pack's release
+// (start = "pack_release"): absent inputs otherwise.
+const std::vector<std::string_view>& pack_release_keys() {
+    static const std::vector<std::string_view> keys = {
+        "ejection_speed", "initial_payout",  "brake_force",    "line_mass_per_length",
+        "pack_drag_area", "pilot_drag_area", "extraction_time"};
+    return keys;
+}
+
 // The opening's inputs: in [decelerator.opening] (no index) and in its
 // stages (entry `i`).
 OpeningModel& opening_of(Case& c) {
@@ -827,12 +836,6 @@ const InputTable& opening_table() {
 }
 const InputTable& opening_stage_table() {
     return kOpeningStages;
-}
-const std::vector<std::string_view>& pack_release_keys() {
-    static const std::vector<std::string_view> keys = {
-        "ejection_speed", "initial_payout",  "brake_force",    "line_mass_per_length",
-        "pack_drag_area", "pilot_drag_area", "extraction_time"};
-    return keys;
 }
 
 std::string entry_path(const InputRow& row, std::size_t index) {

@@ -155,9 +155,6 @@ std::vector<const InputRow*> rows_of(const InputTable& t);
 // The opening's tables ([decelerator.opening], its stages).
 const InputTable& opening_table();
 const InputTable& opening_stage_table();
-// The keys of [decelerator.opening] that act only from the pack's release
-// (start = "pack_release"): refused, and not written, otherwise.
-const std::vector<std::string_view>& pack_release_keys();
 
 // A row's value for entry `index` as the path of that entry names it:
 // "decelerator.opening.stages[2].drag_area".

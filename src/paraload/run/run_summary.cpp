@@ -85,13 +85,14 @@ void SummaryRecorder::on_step(double t, const State& s, const Evaluation& e) {
             const bool last =
                 model_.opening &&
                 e.opening_stage + 1 == static_cast<int>(model_.opening->canopy.stages.size());
-            std::string name = steady ? "steady"
-                               : last ? "full open"
-                                      : "reefed stage " + std::to_string(e.opening_stage + 1);
+            // Before the first stage a phase starts at its first state.
+            std::string name = "reefed stage " + std::to_string(e.opening_stage + 1);
             double start = e.opening_stage_start;
-            if (key == -3 || key == -4) {
-                name = key == -3 ? "deploying" : "extraction";
+            if (phase == OpeningPhase::deploying || phase == OpeningPhase::line_stretch) {
+                name = phase == OpeningPhase::deploying ? "deploying" : "extraction";
                 start = t;
+            } else if (steady || last) {
+                name = steady ? "steady" : "full open";
             }
             partial_.phases.push_back({name, start, {}, {}, {}});
         }

@@ -953,6 +953,14 @@ class RunReader {
         bool ok = true;
         for (const InputRow* r : rows_of(opening_table()))
             ok = opening_input(*t, at, line, *r, c, 0) && ok;
+        // A key the case does not have as an input (a deployment's at line
+        // stretch) is refused where it is given.
+        for (const InputRow* r : rows_of(opening_table()))
+            if (const toml::node* n = t->get(key_of(*r)))
+                if (const std::string why = input_absent(c, *r, 0); ok && !why.empty()) {
+                    add(line_of(*n), at + "." + key_of(*r), why);
+                    ok = false;
+                }
         const std::string stages_key = table_keys(opening_table()).back();
         const toml::node* stages = t->get(stages_key);
         const auto* array = stages ? stages->as_array() : nullptr;
@@ -1018,16 +1026,6 @@ class RunReader {
                     "such as disreef = { time_from_line_stretch = \"10 s\" }), found none");
                 related = false;
             }
-        }
-        if (!o.starts_at_pack_release) {
-            // The deployment's inputs act only from the pack's release.
-            for (const std::string_view key : pack_release_keys())
-                if (const toml::node* n = t.get(key)) {
-                    add(line_of(*n), at + "." + std::string(key),
-                        "expected no deployment input when the run starts at line stretch "
-                        "(set start = \"pack_release\" for the pack's deployment), found one");
-                    related = false;
-                }
         }
         if (!related) return false;
         for (const OpeningProblem& p : check_opening_input(o)) {

@@ -243,12 +243,11 @@ class Builder {
 // The rows of an opening's table, entry `index`: a stage's triggers only
 // when it has some (the default: none).
 void table_entries(Builder& b, Case& m, const InputTable& t, std::size_t index) {
-    const auto& deployment = pack_release_keys();
     for (const InputRow* r : rows_of(t)) {
         const std::string key(r->path.substr(r->path.rfind('.') + 1));
-        if (&t == &opening_table() && !m.decelerator.opening->starts_at_pack_release &&
-            std::find(deployment.begin(), deployment.end(), key) != deployment.end())
-            continue;  // the reader refuses them at line stretch
+        // An input the case does not have (a deployment's at line stretch):
+        // the reader refuses it.
+        if (!input_absent(m, *r, index).empty()) continue;
         switch (r->kind) {
             case InputKind::real:
                 b.quantity(key, r->access.real_in(m, index));
